@@ -1,6 +1,7 @@
 # shared/cut: the element-level cutting kernel (plane clipping of one background simplex, red
 # refinement where a body is thin, fluid components) and, on top of it, the fluid domain of a
-# background mesh (classification, XFEM dof map, facet sets, physical quadrature).
+# background mesh (classification, XFEM dof map, facet sets, physical quadrature) and the transfer
+# of fields from the fluid domain of one time step to the next.
 add_library(wmbp_cut
   cell_cut.cpp
   simplex_clipper.cpp
@@ -11,5 +12,8 @@ add_library(wmbp_cut
   facet_gaps.cpp
   fluid_domain.cpp
   fluid_quadrature.cpp
-  fluid_sparsity.cpp)
+  fluid_sparsity.cpp
+  piece_locator.cpp
+  fluid_overlap.cpp
+  field_transfer.cpp)
 target_link_libraries(wmbp_cut PUBLIC wmbp_fem wmbp_levelset)

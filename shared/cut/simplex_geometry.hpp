@@ -83,6 +83,19 @@ Vector<dim> linear_gradient(const SimplexVertices<dim>& x, const VertexValues<di
   return edges_transposed.partialPivLu().solve(increments);
 }
 
+/// Barycentric coordinates of x with respect to the simplex with these vertices [-]: the weights
+/// of the linear interpolant at x, all in [0, 1] inside the simplex, some negative outside.
+template <int dim>
+std::array<double, dim + 1> barycentric_coordinates(const SimplexVertices<dim>& vertices, const Point<dim>& x) {
+  Eigen::Matrix<double, dim, dim> edges;
+  for (int k = 0; k < dim; ++k) edges.col(k) = vertices[k + 1] - vertices[0];
+  const Vector<dim> lambda = edges.inverse() * (x - vertices[0]);
+  std::array<double, dim + 1> coordinates;
+  coordinates[0] = 1.0 - lambda.sum();
+  for (int k = 0; k < dim; ++k) coordinates[k + 1] = lambda[k];
+  return coordinates;
+}
+
 /// Largest distance from vertex i to the other vertices [m]: the ball of that radius about x[i]
 /// contains the whole simplex.
 template <int dim>

@@ -6,6 +6,7 @@ add_library(wmbp_levelset
   shapes.cpp
   booleans.cpp
   moving_body.cpp
+  motion_laws.cpp
   oriented_surface.cpp
   surface_distance.cpp)
 target_link_libraries(wmbp_levelset PUBLIC wmbp_core PRIVATE CGAL::CGAL)

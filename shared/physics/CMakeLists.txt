@@ -1,12 +1,15 @@
 # shared/physics: the incompressible flow forms (thesis §3.4.2): local kernels on cells, facets and
-# boundary points, thin global loops over fitted meshes, a stationary Stokes / Navier-Stokes solver
-# and its output functionals. Templates are instantiated for Cartesian<2>, Axisymmetric, Cartesian<3>.
+# boundary points; the flow spaces of fitted meshes and of cut meshes (XFEM dofs of a
+# cut::FluidDomain); one assembler, one stationary Stokes / Navier-Stokes solver and one set of output
+# functionals over either space. Templates are instantiated for Cartesian<2>, Axisymmetric, Cartesian<3>.
 add_library(wmbp_physics
   boundary_points.cpp
   flow_cell_kernels.cpp
   flow_facet_kernels.cpp
   flow_boundary_kernels.cpp
-  fitted_flow_assembler.cpp
+  fitted_flow_space.cpp
+  cut_flow_space.cpp
+  flow_assembler.cpp
   flow_functionals.cpp
   stationary_flow_solver.cpp)
-target_link_libraries(wmbp_physics PUBLIC wmbp_fem)
+target_link_libraries(wmbp_physics PUBLIC wmbp_fem wmbp_cut)

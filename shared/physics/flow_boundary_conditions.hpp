@@ -1,17 +1,24 @@
 #pragma once
-/// Boundary conditions of the flow on named boundaries (facet tag names of the mesh):
+/// Boundary conditions of the flow on named boundaries (facet tag names of the mesh, or on a cut
+/// mesh the embedded interface, named embedded_interface):
 ///   VelocityCondition  strong Dirichlet on some or all velocity components (no-slip, inflow profile,
 ///                      zero tangential velocity at a pressure inlet or outlet);
 ///   TractionCondition  sigma n = t, e.g. the prescribed pressures of Eq. (3.38), t = -P n;
 ///   NitscheCondition   u = g imposed weakly, Eq. (3.36).
 /// A boundary with no condition is a do-nothing outlet, sigma n = 0 (the natural condition of the
 /// stress form 2 mu (D(u), D(v))). In axisymmetry the axis r = 0 gets u_r = 0 without being listed.
+/// On a cut mesh a condition on a tagged boundary acts on the fluid part of its facets.
 #include "physics/flow_unknowns.hpp"
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace wmbp::physics {
+
+/// The name of the embedded interface Σ_h of a cut mesh (the zero level set of the bodies), under
+/// which conditions and functionals refer to it like to a tagged boundary. No mesh tag has it.
+inline constexpr std::string_view embedded_interface = "embedded interface";
 
 template <int dim>
 struct VelocityCondition {
@@ -61,6 +68,12 @@ VelocityCondition<dim> zero_tangential_velocity(std::string boundary, int normal
   auto condition = no_slip<dim>(std::move(boundary));
   condition.components[normal_axis] = false;
   return condition;
+}
+
+/// u = 0 imposed weakly by Nitsche's method, e.g. no-slip on the embedded interface of a cut mesh.
+template <int dim>
+NitscheCondition<dim> weak_no_slip(std::string boundary) {
+  return {std::move(boundary), [](const Point<dim>&) { return Vector<dim>::Zero().eval(); }};
 }
 
 /// The traction -P n of a boundary held at the pressure P [Pa], thesis Eq. (3.38).

@@ -1,37 +1,35 @@
 #include "physics/flow_functionals.hpp"
 
+#include "physics/flow_boundary_kernels.hpp"
+
 namespace wmbp::physics {
 namespace {
 
 /// Calls visit(values, points, local solution) for each cell's piece of a named boundary.
-template <int dim, fem::CoordinateSystem Coords, class Visit>
-void visit_boundary(const FittedFlowAssembler<dim, Coords>& assembler, const Eigen::VectorXd& solution,
-                    std::string_view boundary, Visit&& visit) {
-  FlowCellValues<dim, Coords> values(assembler.quadrature_degree);
-  for (const auto& points : assembler.boundary_points(boundary)) {
-    values.reinit(assembler.mesh(), points.cell, points.rule);
-    visit(values, points, gather<CellUnknowns<dim>>(solution, assembler.cell_rows(points.cell)));
-  }
+template <FlowSpace Space, class Visit>
+void visit_boundary(const Space& space, const Eigen::VectorXd& solution, std::string_view boundary, Visit&& visit) {
+  constexpr int dim = Space::dimension;
+  space.for_each_boundary_piece(boundary, [&](const auto& values, const auto& points, const auto& rows) {
+    visit(values, points, gather<CellUnknowns<dim>>(solution, rows));
+  });
 }
 
 }  // namespace
 
-template <int dim, fem::CoordinateSystem Coords>
-double flow_rate(const FittedFlowAssembler<dim, Coords>& assembler, const Eigen::VectorXd& solution,
-                 std::string_view boundary) {
+template <FlowSpace Space>
+double flow_rate(const Space& space, const Eigen::VectorXd& solution, std::string_view boundary) {
   double rate = 0.0;
-  visit_boundary(assembler, solution, boundary, [&](const auto& values, const auto& points, const auto& local) {
+  visit_boundary(space, solution, boundary, [&](const auto& values, const auto& points, const auto& local) {
     rate += normal_flux(values, std::span(points.normals), local);
   });
   return rate;
 }
 
-template <int dim, fem::CoordinateSystem Coords>
-double mean_pressure(const FittedFlowAssembler<dim, Coords>& assembler, const Eigen::VectorXd& solution,
-                     std::string_view boundary) {
-  using Unknowns = CellUnknowns<dim>;
+template <FlowSpace Space>
+double mean_pressure(const Space& space, const Eigen::VectorXd& solution, std::string_view boundary) {
+  using Unknowns = CellUnknowns<Space::dimension>;
   double pressure_integral = 0.0, measure = 0.0;
-  visit_boundary(assembler, solution, boundary, [&](const auto& values, const auto&, const auto& local) {
+  visit_boundary(space, solution, boundary, [&](const auto& values, const auto&, const auto& local) {
     const auto pressure = Unknowns::nodal(local).col(Unknowns::pressure);
     for (int q = 0; q < values.n_points(); ++q) {
       pressure_integral += values.JxW(q) * values.values(q).dot(pressure);
@@ -61,29 +59,32 @@ Vector<dim> nitsche_force(const FlowCellValues<dim, Coords>& values, std::span<c
   return Unknowns::nodal(residual).template leftCols<dim>().colwise().sum().transpose();
 }
 
-template <int dim, fem::CoordinateSystem Coords>
-Vector<dim> nitsche_force(const FittedFlowAssembler<dim, Coords>& assembler, const Eigen::VectorXd& solution,
-                          const NitscheCondition<dim>& condition) {
-  Vector<dim> force = Vector<dim>::Zero();
-  visit_boundary(
-      assembler, solution, condition.boundary, [&](const auto& values, const auto& points, const auto& local) {
-        force += nitsche_force(values, std::span(points.normals), assembler.mesh().cell_diameter(points.cell),
-                               assembler.parameters(), condition.velocity, local);
-      });
+template <FlowSpace Space>
+Vector<Space::dimension> nitsche_force(const Space& space, const FlowParameters& parameters,
+                                       const Eigen::VectorXd& solution,
+                                       const NitscheCondition<Space::dimension>& condition) {
+  Vector<Space::dimension> force = Vector<Space::dimension>::Zero();
+  visit_boundary(space, solution, condition.boundary, [&](const auto& values, const auto& points, const auto& local) {
+    force += nitsche_force(values, std::span(points.normals), space.mesh().cell_diameter(points.cell), parameters,
+                           condition.velocity, local);
+  });
   return force;
 }
 
 template Vector<2> reaction_force(const Eigen::VectorXd&, const fem::BlockLayout&, std::span<const Index>);
 template Vector<3> reaction_force(const Eigen::VectorXd&, const fem::BlockLayout&, std::span<const Index>);
 #define WMBP_INSTANTIATE(dim, Coords)                                                                               \
-  template double flow_rate(const FittedFlowAssembler<dim, Coords>&, const Eigen::VectorXd&, std::string_view);     \
-  template double mean_pressure(const FittedFlowAssembler<dim, Coords>&, const Eigen::VectorXd&, std::string_view); \
   template Vector<dim> nitsche_force<dim, Coords>(const FlowCellValues<dim, Coords>&, std::span<const Vector<dim>>, \
                                                   double, const FlowParameters&, const VectorField<dim>&,           \
-                                                  const CellUnknowns<dim>::Vector&);                                \
-  template Vector<dim> nitsche_force(const FittedFlowAssembler<dim, Coords>&, const Eigen::VectorXd&,               \
-                                     const NitscheCondition<dim>&);
+                                                  const CellUnknowns<dim>::Vector&);
 WMBP_FOR_EACH_FLOW_GEOMETRY(WMBP_INSTANTIATE)
+#undef WMBP_INSTANTIATE
+#define WMBP_INSTANTIATE(...)                                                                                   \
+  template double flow_rate(const __VA_ARGS__&, const Eigen::VectorXd&, std::string_view);                             \
+  template double mean_pressure(const __VA_ARGS__&, const Eigen::VectorXd&, std::string_view);                         \
+  template Vector<__VA_ARGS__::dimension> nitsche_force(const __VA_ARGS__&, const FlowParameters&, const Eigen::VectorXd&,    \
+                                                  const NitscheCondition<__VA_ARGS__::dimension>&);
+WMBP_FOR_EACH_FLOW_SPACE(WMBP_INSTANTIATE)
 #undef WMBP_INSTANTIATE
 
 }  // namespace wmbp::physics

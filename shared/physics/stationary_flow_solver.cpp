@@ -11,16 +11,16 @@
 
 namespace wmbp::physics {
 
-template <int dim, fem::CoordinateSystem Coords>
-StationaryFlowSolver<dim, Coords>::StationaryFlowSolver(const mesh::SimplexMesh<dim>& mesh, FlowProblem<dim> problem)
+template <FlowSpace Space>
+StationaryFlow<Space>::StationaryFlow(const typename Space::Geometry& geometry, FlowProblem<dim> problem)
     : problem_(std::move(problem)),
-      assembler_(mesh, problem_.parameters),
-      constraints_(assembler_.constraints(problem_.boundary_conditions.velocity)),
-      stabilisation_velocity_(Eigen::VectorXd::Zero(assembler_.layout().n_dofs())),
+      assembler_(geometry, problem_.parameters),
+      constraints_(space().constraints(problem_.boundary_conditions.velocity)),
+      stabilisation_velocity_(Eigen::VectorXd::Zero(space().layout().n_dofs())),
       solution_(stabilisation_velocity_) {}
 
-template <int dim, fem::CoordinateSystem Coords>
-void StationaryFlowSolver<dim, Coords>::run(const NonlinearSolverSettings& settings) {
+template <FlowSpace Space>
+void StationaryFlow<Space>::run(const NonlinearSolverSettings& settings) {
   history_ = {};
   stabilisation_velocity_.setZero();
   solution_ = solve(assemble(nullptr, Linearisation::picard));
@@ -46,59 +46,51 @@ void StationaryFlowSolver<dim, Coords>::run(const NonlinearSolverSettings& setti
                                           history_.relative_updates.size(), history_.relative_updates.back()));
 }
 
-template <int dim, fem::CoordinateSystem Coords>
-LinearSystem StationaryFlowSolver<dim, Coords>::assemble(const Eigen::VectorXd* convective,
-                                                         Linearisation linearisation) const {
-  LinearSystem system = assembler_.zero_system();
-  assembler_.add_stokes(system);
-  if (convective) assembler_.add_convection(system, *convective, linearisation);
-  assembler_.add_interior_penalty(system, stabilisation_velocity_);
-  if (problem_.body_force) assembler_.add_body_force(system, problem_.body_force);
-  for (const auto& condition : problem_.boundary_conditions.traction) assembler_.add_traction(system, condition);
-  for (const auto& condition : problem_.boundary_conditions.nitsche) assembler_.add_nitsche(system, condition);
-  return system;
+template <FlowSpace Space>
+LinearSystem StationaryFlow<Space>::assemble(const Eigen::VectorXd* convective, Linearisation linearisation) const {
+  return assembler_.assemble(problem_, stabilisation_velocity_, convective, linearisation);
 }
 
-template <int dim, fem::CoordinateSystem Coords>
-Eigen::VectorXd StationaryFlowSolver<dim, Coords>::solve(LinearSystem system) {
+template <FlowSpace Space>
+Eigen::VectorXd StationaryFlow<Space>::solve(LinearSystem system) {
   fem::apply_dirichlet(system.matrix, system.rhs, constraints_.dofs, constraints_.values);
   solver_.factorize(system.matrix);
   return solver_.solve(system.rhs);
 }
 
-template <int dim, fem::CoordinateSystem Coords>
-double StationaryFlowSolver<dim, Coords>::relative_velocity_update(const Eigen::VectorXd& next) const {
-  const Eigen::Index n_velocity = dim * assembler_.layout().scalar_dofs;
+template <FlowSpace Space>
+double StationaryFlow<Space>::relative_velocity_update(const Eigen::VectorXd& next) const {
+  const Eigen::Index n_velocity = dim * space().layout().scalar_dofs;
   return (next.head(n_velocity) - solution_.head(n_velocity)).norm() / next.head(n_velocity).norm();
 }
 
-template <int dim, fem::CoordinateSystem Coords>
-Eigen::VectorXd StationaryFlowSolver<dim, Coords>::residual() const {
+template <FlowSpace Space>
+Eigen::VectorXd StationaryFlow<Space>::residual() const {
   // Picard around the solution itself is the full nonlinear form: N(u) = C(u) u.
   const LinearSystem system = assemble(problem_.convection ? &solution_ : nullptr, Linearisation::picard);
   return system.matrix * solution_ - system.rhs;
 }
 
-template <int dim, fem::CoordinateSystem Coords>
-double StationaryFlowSolver<dim, Coords>::flow_rate(std::string_view boundary) const {
-  return physics::flow_rate(assembler_, solution_, boundary);
+template <FlowSpace Space>
+double StationaryFlow<Space>::flow_rate(std::string_view boundary) const {
+  return physics::flow_rate(space(), solution_, boundary);
 }
 
-template <int dim, fem::CoordinateSystem Coords>
-double StationaryFlowSolver<dim, Coords>::mean_pressure(std::string_view boundary) const {
-  return physics::mean_pressure(assembler_, solution_, boundary);
+template <FlowSpace Space>
+double StationaryFlow<Space>::mean_pressure(std::string_view boundary) const {
+  return physics::mean_pressure(space(), solution_, boundary);
 }
 
-template <int dim, fem::CoordinateSystem Coords>
-Vector<dim> StationaryFlowSolver<dim, Coords>::boundary_force(std::string_view boundary) const {
+template <FlowSpace Space>
+auto StationaryFlow<Space>::boundary_force(std::string_view boundary) const -> Vector<dim> {
   const auto& nitsche = problem_.boundary_conditions.nitsche;
   const auto weak = std::find_if(nitsche.begin(), nitsche.end(), [&](const auto& c) { return c.boundary == boundary; });
-  if (weak != nitsche.end()) return nitsche_force(assembler_, solution_, *weak);
-  return reaction_force<dim>(residual(), assembler_.layout(), assembler_.dofs().dofs_on_facets(boundary));
+  if (weak != nitsche.end()) return nitsche_force(space(), problem_.parameters, solution_, *weak);
+  return reaction_force<dim>(residual(), space().layout(), space().boundary_dofs(boundary));
 }
 
-#define WMBP_INSTANTIATE(dim, Coords) template class StationaryFlowSolver<dim, Coords>;
-WMBP_FOR_EACH_FLOW_GEOMETRY(WMBP_INSTANTIATE)
+#define WMBP_INSTANTIATE(...) template class StationaryFlow<__VA_ARGS__>;
+WMBP_FOR_EACH_FLOW_SPACE(WMBP_INSTANTIATE)
 #undef WMBP_INSTANTIATE
 
 }  // namespace wmbp::physics

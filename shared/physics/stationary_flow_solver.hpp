@@ -1,8 +1,11 @@
 #pragma once
-/// Stationary Stokes and Navier-Stokes flow on a fitted mesh, P1-P1 with CIP (thesis Eq. 3.30-3.32
-/// without the time derivative):
+/// Stationary Stokes and Navier-Stokes flow, P1-P1 with CIP (thesis Eq. 3.30-3.32 without the time
+/// derivative), on a fitted mesh or on the fluid domain of a cut mesh (ghost penalty Eq. 3.33,
+/// Nitsche conditions Eq. 3.36 on the embedded interface):
 ///   -div sigma(u, p) + rho (u . grad) u = f,  div u = 0,  sigma = 2 mu D(u) - p I,
-/// with strong, traction and Nitsche boundary conditions (flow_boundary_conditions.hpp).
+/// with strong, traction and Nitsche boundary conditions (flow_boundary_conditions.hpp). One solver,
+/// parameterised by the flow space (flow_space.hpp), serves both: StationaryFlowSolver on a fitted
+/// mesh, CutStationaryFlowSolver on a cut::FluidDomain.
 ///
 /// run() solves Stokes first. With convection it then iterates from the Stokes solution, by Picard
 /// or by Newton steps. The CIP weights of Eq. (3.32) depend on a velocity scale; during the
@@ -11,23 +14,20 @@
 /// The thesis' time stepping evaluates them on u^n, which the kernels allow just the same.
 ///
 /// Sample use:
-///   StationaryFlowSolver<2, fem::Cartesian<2>> solver(mesh, {.parameters = ..., .boundary_conditions = ...});
-///   solver.run();
-///   const double drag = solver.boundary_force("cylinder")[0];
+///   StationaryFlowSolver<2, fem::Cartesian<2>> fitted(mesh, {.parameters = ..., .boundary_conditions = ...});
+///   fitted.run();
+///   const double drag = fitted.boundary_force("cylinder")[0];
+///
+///   cut::FluidDomain<2> domain(background);
+///   domain.update(cylinder);                        // levelset::LevelSet<2>, negative inside
+///   problem.boundary_conditions.nitsche.push_back(weak_no_slip<2>(std::string(embedded_interface)));
+///   CutStationaryFlowSolver<2, fem::Cartesian<2>> embedded(domain, problem);
+///   embedded.run();
+///   const double embedded_drag = embedded.boundary_force(embedded_interface)[0];
 #include "fem/direct_solver.hpp"
-#include "physics/fitted_flow_assembler.hpp"
-
-#include <optional>
+#include "physics/flow_assembler.hpp"
 
 namespace wmbp::physics {
-
-template <int dim>
-struct FlowProblem {
-  FlowParameters parameters;
-  FlowBoundaryConditions<dim> boundary_conditions;
-  VectorField<dim> body_force;  ///< f [N/m^3]; empty: none
-  bool convection = true;       ///< Navier-Stokes; false: Stokes (no convection is assembled)
-};
 
 struct NonlinearSolverSettings {
   Linearisation linearisation = Linearisation::newton;
@@ -42,36 +42,41 @@ struct NonlinearHistory {
   bool converged = false;
 };
 
-template <int dim, fem::CoordinateSystem Coords>
-class StationaryFlowSolver {
+template <FlowSpace Space>
+class StationaryFlow {
  public:
-  /// Sets up dofs and pattern on `mesh`, which must outlive the solver.
-  StationaryFlowSolver(const mesh::SimplexMesh<dim>& mesh, FlowProblem<dim> problem);
+  static constexpr int dim = Space::dimension;
+
+  /// Sets up the space (dofs, quadrature, pattern) on `geometry`, a mesh or a cut::FluidDomain,
+  /// which must outlive the solver.
+  StationaryFlow(const typename Space::Geometry& geometry, FlowProblem<dim> problem);
 
   /// Solves the problem. Throws NumericalFailure if the nonlinear iteration does not converge.
   void run(const NonlinearSolverSettings& settings = {});
 
   const FlowProblem<dim>& problem() const { return problem_; }
-  const FittedFlowAssembler<dim, Coords>& assembler() const { return assembler_; }
+  const FlowAssembler<Space>& assembler() const { return assembler_; }
+  const Space& space() const { return assembler_.space(); }
   const NonlinearHistory& history() const { return history_; }
   /// The flow vector in the flow layout (velocity components, then pressure).
   const Eigen::VectorXd& solution() const { return solution_; }
-  /// Nodal values of velocity component c [m/s] or of the pressure (c = dim) [Pa].
-  Eigen::VectorXd component(int c) const { return component_field(solution_, assembler_.layout(), c); }
+  /// Values of velocity component c [m/s] or of the pressure (c = dim) [Pa] at the scalar dofs.
+  Eigen::VectorXd component(int c) const { return component_field(solution_, space().layout(), c); }
 
   /// Flow rate out of the fluid through a named boundary [m^3/s] (planar: [m^2/s]).
   double flow_rate(std::string_view boundary) const;
   /// Mean pressure on a named boundary [Pa].
   double mean_pressure(std::string_view boundary) const;
   /// Force of the fluid on a named boundary [N] (planar: [N/m]): the reaction of its strong
-  /// condition, or the Nitsche flux if the boundary carries a Nitsche condition.
+  /// condition, or the Nitsche flux if the boundary carries a Nitsche condition (the embedded
+  /// interface of a cut mesh always does).
   Vector<dim> boundary_force(std::string_view boundary) const;
   /// The residual A(u_h) x - b of the full weak form at the solution, without strong conditions:
   /// zero at free dofs (to the nonlinear tolerance), reactions at constrained ones.
   Eigen::VectorXd residual() const;
 
  private:
-  /// The system linearised around `convective` (Stokes if empty), before strong conditions.
+  /// The system linearised around `convective` (Stokes if null), before strong conditions.
   LinearSystem assemble(const Eigen::VectorXd* convective, Linearisation linearisation) const;
   /// Applies the strong conditions and solves.
   Eigen::VectorXd solve(LinearSystem system);
@@ -79,7 +84,7 @@ class StationaryFlowSolver {
   double relative_velocity_update(const Eigen::VectorXd& next) const;
 
   FlowProblem<dim> problem_;
-  FittedFlowAssembler<dim, Coords> assembler_;
+  FlowAssembler<Space> assembler_;
   DirichletConstraints constraints_;
   fem::DirectSolver solver_;
   Eigen::VectorXd stabilisation_velocity_;
@@ -87,8 +92,15 @@ class StationaryFlowSolver {
   NonlinearHistory history_;
 };
 
-#define WMBP_DECLARE(dim, Coords) extern template class StationaryFlowSolver<dim, Coords>;
-WMBP_FOR_EACH_FLOW_GEOMETRY(WMBP_DECLARE)
+/// On a fitted mesh.
+template <int dim, fem::CoordinateSystem Coords>
+using StationaryFlowSolver = StationaryFlow<FittedFlowSpace<dim, Coords>>;
+/// On the fluid domain of a cut mesh.
+template <int dim, fem::CoordinateSystem Coords>
+using CutStationaryFlowSolver = StationaryFlow<CutFlowSpace<dim, Coords>>;
+
+#define WMBP_DECLARE(...) extern template class StationaryFlow<__VA_ARGS__>;
+WMBP_FOR_EACH_FLOW_SPACE(WMBP_DECLARE)
 #undef WMBP_DECLARE
 
 }  // namespace wmbp::physics

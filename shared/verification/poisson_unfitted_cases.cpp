@@ -4,6 +4,7 @@
 #include "levelset/booleans.hpp"
 #include "levelset/shapes.hpp"
 #include "mesh/structured_mesh.hpp"
+#include "verification/convergence.hpp"
 #include "verification/fluid_error_norms.hpp"
 #include "verification/unfitted_poisson.hpp"
 
@@ -68,19 +69,14 @@ LevelResult solve_level(const EmbeddedBallCase<Coords>& problem, int n) {
           fluid_error_norms<Coords>(domain, accurate, u_h, problem.solution.u, problem.solution.grad_u)};
 }
 
-double rate(double coarse_error, double fine_error, double coarse_h, double fine_h) {
-  return std::log(coarse_error / fine_error) / std::log(coarse_h / fine_h);
-}
-
 /// One line of the convergence table; rates against the previous level, if any.
 std::string table_row(const LevelResult& now, const LevelResult* before) {
-  const auto rate_to = [&](double error_before, double error_now) {
-    return before == nullptr ? std::string("     -") : fmt::format("{:6.2f}", rate(error_before, error_now, before->h, now.h));
-  };
+  const double coarse_h = before ? before->h : 0.0;
   return fmt::format("{:8.5f} {:8d} {:5d} {:6d}  {:12.4e}  {}  {:12.4e}  {}", now.h, now.dofs, now.cut_cells,
-                     now.split_cells, now.errors.l2, rate_to(before ? before->errors.l2 : 0.0, now.errors.l2),
+                     now.split_cells, now.errors.l2,
+                     rate_column(before ? &before->errors.l2 : nullptr, now.errors.l2, coarse_h, now.h),
                      now.errors.h1_seminorm,
-                     rate_to(before ? before->errors.h1_seminorm : 0.0, now.errors.h1_seminorm));
+                     rate_column(before ? &before->errors.h1_seminorm : nullptr, now.errors.h1_seminorm, coarse_h, now.h));
 }
 
 template <fem::CoordinateSystem Coords>
@@ -96,10 +92,10 @@ verify::Report convergence_report(const EmbeddedBallCase<Coords>& problem, Effor
   }
   const LevelResult& coarse = levels[levels.size() - 2];
   const LevelResult& fine = levels.back();
-  report.quantities.push_back({"L2 rate (finest pair)", rate(coarse.errors.l2, fine.errors.l2, coarse.h, fine.h), 2.0,
+  report.quantities.push_back({"L2 rate (finest pair)", observed_rate(coarse.errors.l2, fine.errors.l2, coarse.h, fine.h), 2.0,
                                0.15, verify::Criterion::absolute, "", "P1 a priori estimate, O(h^2)"});
   report.quantities.push_back({"H1 rate (finest pair)",
-                               rate(coarse.errors.h1_seminorm, fine.errors.h1_seminorm, coarse.h, fine.h), 1.0, 0.15,
+                               observed_rate(coarse.errors.h1_seminorm, fine.errors.h1_seminorm, coarse.h, fine.h), 1.0, 0.15,
                                verify::Criterion::absolute, "", "P1 a priori estimate, O(h)"});
   return report;
 }

@@ -10,3 +10,7 @@ wmbp_add_test(cut_benchmark SOURCES cut_benchmark.cpp LIBS wmbp_cut LABELS bench
 wmbp_add_test(cut_facet_overlap_test SOURCES facet_overlap_test.cpp LIBS wmbp_cut)
 wmbp_add_test(cut_fluid_domain_test SOURCES fluid_domain_test.cpp LIBS wmbp_cut)
 wmbp_add_test(cut_fluid_domain_benchmark SOURCES fluid_domain_benchmark.cpp LIBS wmbp_cut LABELS benchmark)
+wmbp_add_test(cut_field_transfer_test SOURCES fluid_overlap_test.cpp field_transfer_test.cpp LIBS wmbp_cut)
+wmbp_add_test(cut_field_transfer_verification_test SOURCES field_transfer_verification_test.cpp LIBS wmbp_cut
+              LABELS verification)
+wmbp_add_test(cut_field_transfer_benchmark SOURCES field_transfer_benchmark.cpp LIBS wmbp_cut LABELS benchmark)

@@ -10,6 +10,7 @@
 #include "levelset/booleans.hpp"
 #include "levelset/shapes.hpp"
 #include "mesh/structured_mesh.hpp"
+#include "test_bodies.hpp"
 
 #include <gtest/gtest.h>
 
@@ -20,14 +21,7 @@
 namespace wmbp::cut {
 namespace {
 
-/// A wall of thickness `thickness` about the plane normal . x = offset.
-template <int dim>
-levelset::LevelSetPtr<dim> wall(const Vector<dim>& normal, double offset, double thickness) {
-  const Point<dim> middle = offset * normal;
-  return std::make_shared<levelset::Intersection<dim>>(std::vector<levelset::LevelSetPtr<dim>>{
-      std::make_shared<levelset::HalfSpace<dim>>(middle + 0.5 * thickness * normal, normal),
-      std::make_shared<levelset::HalfSpace<dim>>(middle - 0.5 * thickness * normal, -normal)});
-}
+using test::wall;
 
 template <int dim>
 void expect_fitted_p1_space() {

@@ -3,8 +3,8 @@ add_library(wmbp_levelset_test_geometry STATIC test_geometry.cpp exact_oracles.c
 target_link_libraries(wmbp_levelset_test_geometry PUBLIC wmbp_levelset PRIVATE CGAL::CGAL)
 
 wmbp_add_test(levelset_test
-  SOURCES shapes_test.cpp booleans_test.cpp moving_body_test.cpp polygon_distance_test.cpp
-          surface_distance_test.cpp
+  SOURCES shapes_test.cpp booleans_test.cpp moving_body_test.cpp body_velocity_test.cpp
+          polygon_distance_test.cpp surface_distance_test.cpp
   LIBS wmbp_levelset_test_geometry)
 
 wmbp_add_test(levelset_verification_test

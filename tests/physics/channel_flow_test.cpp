@@ -16,7 +16,7 @@ using Pipe = fem::Axisymmetric;
 template <fem::CoordinateSystem Coords>
 void expect_mass_balance(const StationaryFlowSolver<2, Coords>& solver, double flow_rate) {
   double net = 0.0, weak_wall_flux = 0.0;
-  for (const auto& [name, tag] : solver.assembler().mesh().facet_tag_names().entries()) {
+  for (const auto& [name, tag] : solver.space().mesh().facet_tag_names().entries()) {
     const auto& nitsche = solver.problem().boundary_conditions.nitsche;
     const bool weak = std::any_of(nitsche.begin(), nitsche.end(), [&](const auto& c) { return c.boundary == name; });
     (weak ? weak_wall_flux : net) += solver.flow_rate(name);

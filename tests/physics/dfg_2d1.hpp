@@ -91,7 +91,7 @@ inline DfgResult solve_dfg(int level, const FlowPenalties& penalties = {}) {
           scale * force[1],
           delta_p,
           mesh.n_cells(),
-          solver.assembler().layout().n_dofs(),
+          solver.space().layout().n_dofs(),
           int(solver.history().relative_updates.size()),
           seconds};
 }

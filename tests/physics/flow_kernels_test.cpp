@@ -6,6 +6,7 @@
 //   - the convection with the facet correction of Eq. (3.31) is skew: for fields that jump across a
 //     facet, (C(w) v, v) equals the outer boundary flux rho/2 int (w . n) |v|^2.
 #include "fem/affine_map.hpp"
+#include "fem/sparse_assembly.hpp"
 #include "flow_test_support.hpp"
 #include "physics/flow_facet_kernels.hpp"
 #include "physics/vector_basis.hpp"
@@ -46,8 +47,8 @@ template <int dim, fem::CoordinateSystem Coords>
 Eigen::VectorXd global_coefficients(const FittedFlowAssembler<dim, Coords>& assembler, const VectorField<dim>& u,
                                     const fem::ScalarField<dim>& p) {
   Eigen::VectorXd x(assembler.layout().n_dofs());
-  const auto coordinates = assembler.dofs().dof_coordinates();
-  for (Index i = 0; i < assembler.dofs().n_dofs(); ++i) {
+  const auto coordinates = assembler.space().dofs().dof_coordinates();
+  for (Index i = 0; i < assembler.space().dofs().n_dofs(); ++i) {
     for (int c = 0; c < dim; ++c) x[assembler.layout().global(c, i)] = u(coordinates[i])[c];
     x[assembler.layout().global(dim, i)] = p(coordinates[i]);
   }
@@ -143,11 +144,15 @@ TYPED_TEST(NavierStokesKernels, PenaltiesVanishOnLinearFieldsAndArePositiveSemiD
   const fem::ScalarField<dim> linear_pressure = [](const Point<dim>& x) { return 100.0 - 40.0 * x.sum(); };
   const Eigen::VectorXd x = global_coefficients(assembler, linear, linear_pressure);
 
-  std::vector<Index> every_other_interior_facet;
-  for (Index f = 0; f < mesh.n_facets(); ++f)
-    if (!mesh.facet(f).on_boundary() && f % 2 == 0) every_other_interior_facet.push_back(f);
+  // A fitted mesh has no ghost-penalty facets: the kernel is assembled on every interior facet.
   auto ghost = assembler.zero_system();
-  assembler.add_ghost_penalty(ghost, every_other_interior_facet);
+  fem::MatrixAssembler ghost_assembler(ghost.matrix);
+  assembler.space().for_each_facet(FluidFacetSet::interior_penalty, [&](const auto& values, const auto& rows) {
+    const auto local = ghost_penalty_matrix(values, parameters);
+    const auto [velocity, pressure] = velocity_and_pressure_rows<dim>(rows);
+    ghost_assembler.add(velocity, local.topLeftCorner(velocity.size(), velocity.size()));
+    EXPECT_EQ(local.bottomRightCorner(pressure.size(), pressure.size()).norm(), 0.0);
+  });
   expect_penalty_properties(ghost.matrix, x);
 
   // CIP with a stabilisation velocity of Re_F around 1, so that every weight is active.
@@ -232,7 +237,7 @@ TYPED_TEST(NavierStokesKernels, ConvectionWithJumpCorrectionIsSkewForBrokenField
   EXPECT_GT(std::abs(cells - outer_boundary), 1e-6 * std::abs(outer_boundary)) << "the test needs a real jump";
 
   // For fields continuous across the facet the correction vanishes.
-  const auto joint_dofs = facet_values.joint_dofs(FittedFlowAssembler<dim, TypeParam>(mesh, parameters).dofs());
+  const auto joint_dofs = facet_values.joint_dofs(FittedFlowSpace<dim, TypeParam>(mesh).dofs());
   const auto continuous = [&](const typename Joint::Vector& broken) {
     typename Joint::Vector joint = broken;
     for (int a = 0; a <= dim; ++a)

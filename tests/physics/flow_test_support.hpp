@@ -25,7 +25,7 @@ double velocity_l2_error(const StationaryFlowSolver<dim, Coords>& solver, const 
   double squared = 0.0;
   for (int c = 0; c < dim; ++c) {
     const auto errors = fem::error_norms<dim, 1, Coords>(
-        solver.assembler().dofs(), solver.component(c), [&](const Point<dim>& x) { return exact.velocity(x)[c]; },
+        solver.space().dofs(), solver.component(c), [&](const Point<dim>& x) { return exact.velocity(x)[c]; },
         [&](const Point<dim>& x) { return Vector<dim>(exact.velocity_gradient(x).row(c).transpose()); }, 4);
     squared += errors.l2 * errors.l2;
   }
@@ -36,7 +36,7 @@ double velocity_l2_error(const StationaryFlowSolver<dim, Coords>& solver, const 
 template <int dim, fem::CoordinateSystem Coords>
 double pressure_l2_error(const StationaryFlowSolver<dim, Coords>& solver, const ExactFlow<dim>& exact) {
   return fem::error_norms<dim, 1, Coords>(
-             solver.assembler().dofs(), solver.component(dim), exact.pressure,
+             solver.space().dofs(), solver.component(dim), exact.pressure,
              [](const Point<dim>&) { return Vector<dim>::Zero().eval(); }, 4)
       .l2;
 }

@@ -1,5 +1,8 @@
 // The full cut-FEM verification cases, as `wmbp verify` runs them (ctest label `verification`).
 #include "verification/cut_robustness_case.hpp"
+#include "verification/dfg_embedded_case.hpp"
+#include "verification/poiseuille_axisym_case.hpp"
+#include "verification/stokes_sphere_case.hpp"
 #include "verification/poisson_unfitted_cases.hpp"
 #include "verification_test_support.hpp"
 
@@ -13,6 +16,12 @@ TEST(UnfittedPoissonVerification, AxisymmetricSphere) { expect_passed(poisson_un
 TEST(UnfittedPoissonVerification, Sphere) { expect_passed(poisson_unfitted_3d(Effort::full)); }
 
 TEST(CutRobustnessVerification, DegenerateAndRandomPlanarCuts) { expect_passed(cut_robustness(Effort::full)); }
+
+TEST(PoiseuilleAxisymVerification, EmbeddedPipeWall) { expect_passed(poiseuille_axisym(Effort::full)); }
+
+TEST(StokesSphereAxisymVerification, DragWithHabermanSayreWallCorrection) { expect_passed(stokes_sphere_axisym(Effort::full)); }
+
+TEST(DfgEmbeddedVerification, DragLiftAndPressureDifference) { expect_passed(dfg_2d1(Effort::full)); }
 
 }  // namespace
 }  // namespace wmbp::verification::test

@@ -1,0 +1,123 @@
+#include "physics/flow_assembler.hpp"
+
+#include "fem/sparse_assembly.hpp"
+#include "physics/flow_boundary_kernels.hpp"
+
+namespace wmbp::physics {
+namespace {
+
+// The kernels return (matrix, rhs), a matrix or a vector; one adder takes each.
+
+template <class Rows, class Unknowns>
+void add_local(fem::MatrixAssembler& assembler, LinearSystem& system, const Rows& rows,
+               const LocalSystem<Unknowns>& local) {
+  assembler.add(rows, local.matrix);
+  fem::add_local_vector(system.rhs, rows, local.rhs);
+}
+
+template <class Rows, class Local>
+void add_local(fem::MatrixAssembler& assembler, LinearSystem& system, const Rows& rows, const Local& local) {
+  if constexpr (Local::ColsAtCompileTime == 1)
+    fem::add_local_vector(system.rhs, rows, local);
+  else
+    assembler.add(rows, local);
+}
+
+/// Adds the velocity and pressure blocks of a joint facet matrix, the only blocks a jump term
+/// fills and the only ones in the pattern (couple_jump_rows).
+template <int dim>
+void add_jump_blocks(fem::MatrixAssembler& assembler, const FacetRows<dim>& rows,
+                     const typename FacetUnknowns<dim>::Matrix& local) {
+  constexpr int n_joint = 2 * (dim + 1), n_velocity = dim * n_joint;
+  const auto [velocity, pressure] = velocity_and_pressure_rows<dim>(rows);
+  assembler.add(velocity, local.template topLeftCorner<n_velocity, n_velocity>());
+  assembler.add(pressure, local.template bottomRightCorner<n_joint, n_joint>());
+}
+
+}  // namespace
+
+template <FlowSpace Space>
+FlowAssembler<Space>::FlowAssembler(const typename Space::Geometry& geometry, const FlowParameters& parameters)
+    : space_(geometry), parameters_(parameters) {}
+
+template <FlowSpace Space>
+void FlowAssembler<Space>::add_stokes(LinearSystem& system) const {
+  fem::MatrixAssembler assembler(system.matrix);
+  space_.for_each_cell(
+      [&](const auto& values, const auto& rows) { assembler.add(rows, stokes_matrix(values, parameters_.fluid)); });
+}
+
+template <FlowSpace Space>
+void FlowAssembler<Space>::add_convection(LinearSystem& system, const Eigen::VectorXd& convective,
+                                          Linearisation linearisation) const {
+  fem::MatrixAssembler assembler(system.matrix);
+  space_.for_each_cell([&](const auto& values, const auto& rows) {
+    add_local(assembler, system, rows,
+              convection_system(values, parameters_.fluid, gather<CellUnknowns<dim>>(convective, rows), linearisation));
+  });
+}
+
+template <FlowSpace Space>
+void FlowAssembler<Space>::add_body_force(LinearSystem& system, const VectorField<dim>& force) const {
+  space_.for_each_cell([&](const auto& values, const auto& rows) {
+    fem::add_local_vector(system.rhs, rows, body_force_vector(values, force));
+  });
+}
+
+template <FlowSpace Space>
+void FlowAssembler<Space>::add_interior_penalty(LinearSystem& system,
+                                                const Eigen::VectorXd& stabilisation_velocity) const {
+  fem::MatrixAssembler assembler(system.matrix);
+  space_.for_each_facet(FluidFacetSet::interior_penalty, [&](const auto& values, const auto& rows) {
+    const auto scale = facet_velocity_scale(values, gather<FacetUnknowns<dim>>(stabilisation_velocity, rows));
+    add_jump_blocks<dim>(assembler, rows,
+                         interior_penalty_matrix(values, interior_penalty_weights(scale, values.diameter(), parameters_)));
+  });
+}
+
+template <FlowSpace Space>
+void FlowAssembler<Space>::add_ghost_penalty(LinearSystem& system) const {
+  fem::MatrixAssembler assembler(system.matrix);
+  space_.for_each_facet(FluidFacetSet::ghost_penalty, [&](const auto& values, const auto& rows) {
+    add_jump_blocks<dim>(assembler, rows, ghost_penalty_matrix(values, parameters_));
+  });
+}
+
+template <FlowSpace Space>
+void FlowAssembler<Space>::add_traction(LinearSystem& system, const TractionCondition<dim>& condition) const {
+  space_.for_each_boundary_piece(condition.boundary, [&](const auto& values, const auto& points, const auto& rows) {
+    fem::add_local_vector(system.rhs, rows, traction_vector(values, std::span(points.normals), condition.traction));
+  });
+}
+
+template <FlowSpace Space>
+void FlowAssembler<Space>::add_nitsche(LinearSystem& system, const NitscheCondition<dim>& condition) const {
+  fem::MatrixAssembler assembler(system.matrix);
+  space_.for_each_boundary_piece(condition.boundary, [&](const auto& values, const auto& points, const auto& rows) {
+    // h_K of the background cell in the penalty gamma mu / h_K, also on a cut cell
+    add_local(assembler, system, rows,
+              nitsche_dirichlet_system(values, std::span(points.normals), space_.mesh().cell_diameter(points.cell),
+                                       parameters_, condition.velocity));
+  });
+}
+
+template <FlowSpace Space>
+LinearSystem FlowAssembler<Space>::assemble(const FlowProblem<dim>& problem,
+                                            const Eigen::VectorXd& stabilisation_velocity,
+                                            const Eigen::VectorXd* convective, Linearisation linearisation) const {
+  LinearSystem system = zero_system();
+  add_stokes(system);
+  if (convective) add_convection(system, *convective, linearisation);
+  add_interior_penalty(system, stabilisation_velocity);
+  add_ghost_penalty(system);
+  if (problem.body_force) add_body_force(system, problem.body_force);
+  for (const auto& condition : problem.boundary_conditions.traction) add_traction(system, condition);
+  for (const auto& condition : problem.boundary_conditions.nitsche) add_nitsche(system, condition);
+  return system;
+}
+
+#define WMBP_INSTANTIATE(...) template class FlowAssembler<__VA_ARGS__>;
+WMBP_FOR_EACH_FLOW_SPACE(WMBP_INSTANTIATE)
+#undef WMBP_INSTANTIATE
+
+}  // namespace wmbp::physics
