@@ -9,6 +9,9 @@ packages=(
   libeigen3-dev libsuitesparse-dev libsundials-dev libcgal-dev libgmsh-dev gmsh
   libyaml-cpp-dev libcli11-dev libfmt-dev libspdlog-dev nlohmann-json3-dev libgtest-dev
   gnuplot-nox freefem++
+  # UMFPACK's frontal matrices run on BLAS: OpenBLAS factorises about twice as fast as the
+  # reference BLAS that SuiteSparse pulls in otherwise
+  libopenblas0-pthread
 )
 
 missing=()

@@ -6,6 +6,7 @@ target_link_libraries(wmbp_core PUBLIC fmt::fmt Eigen3::Eigen)
 
 add_subdirectory(mesh)
 add_subdirectory(fem)
+add_subdirectory(structure)
 add_subdirectory(levelset)
 add_subdirectory(cut)
 add_subdirectory(physics)

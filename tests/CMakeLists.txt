@@ -14,6 +14,7 @@ endfunction()
 
 add_subdirectory(mesh)
 add_subdirectory(fem)
+add_subdirectory(structure)
 add_subdirectory(levelset)
 add_subdirectory(cut)
 add_subdirectory(physics)

@@ -22,10 +22,11 @@ std::string umfpack_status(int status) {
 
 /// Structural facts that usually explain a singular matrix: empty rows or columns (dofs that no
 /// form touches, such as unconstrained hidden dofs of a cut mesh).
-std::string describe(const Eigen::SparseMatrix<double>& matrix) {
+template <class Matrix>
+std::string describe(const Matrix& matrix) {
   Eigen::VectorXd row_norm = Eigen::VectorXd::Zero(matrix.rows()), column_norm = Eigen::VectorXd::Zero(matrix.cols());
   for (Eigen::Index column = 0; column < matrix.outerSize(); ++column)
-    for (Eigen::SparseMatrix<double>::InnerIterator entry(matrix, column); entry; ++entry) {
+    for (typename Matrix::InnerIterator entry(matrix, column); entry; ++entry) {
       row_norm[entry.row()] = std::max(row_norm[entry.row()], std::abs(entry.value()));
       column_norm[column] = std::max(column_norm[column], std::abs(entry.value()));
     }
@@ -40,7 +41,8 @@ std::string describe(const Eigen::SparseMatrix<double>& matrix) {
                      empty(column_norm));
 }
 
-bool same_pattern(const Eigen::SparseMatrix<double>& a, const Eigen::SparseMatrix<double>& b) {
+template <class MatrixA, class MatrixB>
+bool same_pattern(const MatrixA& a, const MatrixB& b) {
   return a.rows() == b.rows() && a.cols() == b.cols() && a.nonZeros() == b.nonZeros() &&
          std::equal(a.outerIndexPtr(), a.outerIndexPtr() + a.outerSize() + 1, b.outerIndexPtr()) &&
          std::equal(a.innerIndexPtr(), a.innerIndexPtr() + a.nonZeros(), b.innerIndexPtr());
@@ -49,9 +51,13 @@ bool same_pattern(const Eigen::SparseMatrix<double>& a, const Eigen::SparseMatri
 }  // namespace
 
 struct DirectSolver::Implementation {
-  // UMFPACK's iterative refinement reads the matrix again during solves, so the solver owns a copy.
-  Eigen::SparseMatrix<double> matrix;
-  Eigen::UmfPackLU<Eigen::SparseMatrix<double>> lu;
+  // 64-bit indices select UMFPACK's umfpack_dl_* routines: the int32 ones (umfpack_di_*) report
+  // "out of memory" once the LU factors outgrow 32-bit sizes (2D ~600k, 3D ~80k flow unknowns),
+  // with memory to spare. UMFPACK's iterative refinement reads the matrix again during solves, so
+  // the solver owns a copy.
+  using LongIndexMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, SuiteSparse_long>;
+  LongIndexMatrix matrix;
+  Eigen::UmfPackLU<LongIndexMatrix> lu;
   bool analysed = false;
   bool factorized = false;
   double time_s = 0.0;

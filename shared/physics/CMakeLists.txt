@@ -1,7 +1,8 @@
 # shared/physics: the incompressible flow forms (thesis §3.4.2): local kernels on cells, facets and
 # boundary points; the flow spaces of fitted meshes and of cut meshes (XFEM dofs of a
 # cut::FluidDomain); one assembler, one stationary Stokes / Navier-Stokes solver and one set of output
-# functionals over either space. Templates are instantiated for Cartesian<2>, Axisymmetric, Cartesian<3>.
+# functionals over either space; the unsteady solver with moving bodies on cut meshes. Templates are
+# instantiated for Cartesian<2>, Axisymmetric, Cartesian<3>.
 add_library(wmbp_physics
   boundary_points.cpp
   flow_cell_kernels.cpp
@@ -11,5 +12,6 @@ add_library(wmbp_physics
   cut_flow_space.cpp
   flow_assembler.cpp
   flow_functionals.cpp
-  stationary_flow_solver.cpp)
+  stationary_flow_solver.cpp
+  unsteady_flow_solver.cpp)
 target_link_libraries(wmbp_physics PUBLIC wmbp_fem wmbp_cut)

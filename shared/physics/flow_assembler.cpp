@@ -102,6 +102,27 @@ void FlowAssembler<Space>::add_nitsche(LinearSystem& system, const NitscheCondit
 }
 
 template <FlowSpace Space>
+void FlowAssembler<Space>::add_time_derivative(LinearSystem& system, double coefficient,
+                                               const Eigen::VectorXd& history) const {
+  fem::MatrixAssembler assembler(system.matrix);
+  space_.for_each_cell([&](const auto& values, const auto& rows) {
+    const typename CellUnknowns<dim>::Matrix mass = mass_matrix(values, parameters_.fluid);
+    assembler.add(rows, (coefficient * mass).eval());
+    fem::add_local_vector(system.rhs, rows, (mass * gather<CellUnknowns<dim>>(history, rows)).eval());
+  });
+}
+
+template <FlowSpace Space>
+void FlowAssembler<Space>::add_backflow(LinearSystem& system, std::string_view boundary,
+                                        const Eigen::VectorXd& convective, double beta) const {
+  fem::MatrixAssembler assembler(system.matrix);
+  space_.for_each_boundary_piece(boundary, [&](const auto& values, const auto& points, const auto& rows) {
+    assembler.add(rows, backflow_matrix(values, std::span(points.normals), parameters_.fluid,
+                                        gather<CellUnknowns<dim>>(convective, rows), beta));
+  });
+}
+
+template <FlowSpace Space>
 LinearSystem FlowAssembler<Space>::assemble(const FlowProblem<dim>& problem,
                                             const Eigen::VectorXd& stabilisation_velocity,
                                             const Eigen::VectorXd* convective, Linearisation linearisation) const {

@@ -49,6 +49,15 @@ class FlowAssembler {
   /// Nitsche terms of one boundary, Eq. (3.36) (also the embedded interface of a cut mesh).
   void add_nitsche(LinearSystem& system, const NitscheCondition<dim>& condition) const;
 
+  /// Time derivative of a one-step or multistep scheme on the current dofs: coefficient rho (u, v)
+  /// in the matrix and rho (history, v) in the right-hand side, with `history` a global flow vector
+  /// (its velocity part; e.g. u^n / dt for BDF1) [m/s^2].
+  void add_time_derivative(LinearSystem& system, double coefficient, const Eigen::VectorXd& history) const;
+  /// Directional do-nothing backflow term of a pressure boundary around `convective` (u*), weight
+  /// beta (flow_boundary_kernels.hpp).
+  void add_backflow(LinearSystem& system, std::string_view boundary, const Eigen::VectorXd& convective,
+                    double beta) const;
+
   /// Every term of `problem` linearised around `convective` (Stokes if null), with the CIP
   /// velocity scales of `stabilisation_velocity`, before strong conditions. The fluid and the
   /// penalties are the assembler's, those it was built with (problem.parameters for a solver).

@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace wmbp::physics {
@@ -88,7 +89,41 @@ double normal_flux(const FlowCellValues<dim, Coords>& values, std::span<const Ve
   return flux;
 }
 
+template <int dim, fem::CoordinateSystem Coords>
+typename CellUnknowns<dim>::Matrix backflow_matrix(const FlowCellValues<dim, Coords>& values,
+                                                   std::span<const Vector<dim>> normals, const FluidProperties& fluid,
+                                                   const typename CellUnknowns<dim>::Vector& convective, double beta) {
+  require_normal_per_point(values, normals);
+  using Unknowns = CellUnknowns<dim>;
+  constexpr int n = dim + 1;
+  typename Unknowns::Matrix local = Unknowns::Matrix::Zero();
+  const auto velocity = Unknowns::nodal(convective).template leftCols<dim>();
+  for (int q = 0; q < values.n_points(); ++q) {
+    const double inflow = std::min((velocity.transpose() * values.values(q)).dot(normals[q]), 0.0);
+    if (inflow == 0.0) continue;
+    const auto& phi = values.values(q);
+    const Eigen::Matrix<double, n, n> block =
+        -0.5 * beta * fluid.density * inflow * values.JxW(q) * phi * phi.transpose();
+    for (int c = 0; c < dim; ++c) local.template block<n, n>(c * n, c * n) += block;
+  }
+  return local;
+}
+
+template <int dim, fem::CoordinateSystem Coords>
+double data_flux(const FlowCellValues<dim, Coords>& values, std::span<const Vector<dim>> normals,
+                 const VectorField<dim>& velocity) {
+  require_normal_per_point(values, normals);
+  double flux = 0.0;
+  for (int q = 0; q < values.n_points(); ++q) flux += values.JxW(q) * velocity(values.point(q)).dot(normals[q]);
+  return flux;
+}
+
 #define WMBP_INSTANTIATE(dim, Coords)                                                                        \
+  template CellUnknowns<dim>::Matrix backflow_matrix<dim, Coords>(                                           \
+      const FlowCellValues<dim, Coords>&, std::span<const Vector<dim>>, const FluidProperties&,             \
+      const CellUnknowns<dim>::Vector&, double);                                                             \
+  template double data_flux<dim, Coords>(const FlowCellValues<dim, Coords>&, std::span<const Vector<dim>>,   \
+                                         const VectorField<dim>&);                                           \
   template CellUnknowns<dim>::Vector traction_vector<dim, Coords>(                                           \
       const FlowCellValues<dim, Coords>&, std::span<const Vector<dim>>, const TractionField<dim>&);          \
   template LocalSystem<CellUnknowns<dim>> nitsche_dirichlet_system<dim, Coords>(                             \

@@ -81,7 +81,22 @@ typename CellUnknowns<dim>::Vector body_force_vector(const FlowCellValues<dim, C
   return local;
 }
 
+template <int dim, fem::CoordinateSystem Coords>
+typename CellUnknowns<dim>::Matrix mass_matrix(const FlowCellValues<dim, Coords>& values, const FluidProperties& fluid) {
+  using Unknowns = CellUnknowns<dim>;
+  constexpr int n = dim + 1;
+  typename Unknowns::Matrix local = Unknowns::Matrix::Zero();
+  for (int q = 0; q < values.n_points(); ++q) {
+    const auto& phi = values.values(q);
+    const Eigen::Matrix<double, n, n> block = fluid.density * values.JxW(q) * phi * phi.transpose();
+    for (int c = 0; c < dim; ++c) local.template block<n, n>(c * n, c * n) += block;
+  }
+  return local;
+}
+
 #define WMBP_INSTANTIATE(dim, Coords)                                                                               \
+  template CellUnknowns<dim>::Matrix mass_matrix<dim, Coords>(const FlowCellValues<dim, Coords>&,                   \
+                                                              const FluidProperties&);                              \
   template CellUnknowns<dim>::Matrix stokes_matrix<dim, Coords>(const FlowCellValues<dim, Coords>&,                 \
                                                                 const FluidProperties&);                            \
   template LocalSystem<CellUnknowns<dim>> convection_system<dim, Coords>(                                           \

@@ -4,6 +4,7 @@
 ///   2 mu (D(u), D(v)) - (p, div v) + (q, div u)                      Stokes part
 ///   rho ((u* . grad) u, v) + rho/2 ((div u*) u, v)                   convection with Temam's term
 ///   (f, v)                                                            body force
+///   rho (u, v)                                                        mass (time derivative)
 /// Each kernel takes CellValues already reinitialised, on a whole cell (reinit(mesh, cell)) or on
 /// the physical quadrature rule of the fluid part of a cut cell (reinit(mesh, cell, rule)), and
 /// returns the local matrix or vector in the CellUnknowns order (flow_unknowns.hpp). D and div
@@ -53,7 +54,14 @@ template <int dim, fem::CoordinateSystem Coords>
 typename CellUnknowns<dim>::Vector body_force_vector(const FlowCellValues<dim, Coords>& values,
                                                      const VectorField<dim>& force);
 
+/// Mass matrix rho (u, v) of the velocity components, from which the time-stepping schemes build
+/// rho d_t u (unsteady_flow_solver.hpp); the pressure rows and columns are zero.
+template <int dim, fem::CoordinateSystem Coords>
+typename CellUnknowns<dim>::Matrix mass_matrix(const FlowCellValues<dim, Coords>& values, const FluidProperties& fluid);
+
 #define WMBP_DECLARE(dim, Coords)                                                                                   \
+  extern template CellUnknowns<dim>::Matrix mass_matrix<dim, Coords>(const FlowCellValues<dim, Coords>&,            \
+                                                                     const FluidProperties&);                       \
   extern template CellUnknowns<dim>::Matrix stokes_matrix<dim, Coords>(const FlowCellValues<dim, Coords>&,          \
                                                                        const FluidProperties&);                     \
   extern template LocalSystem<CellUnknowns<dim>> convection_system<dim, Coords>(                                    \

@@ -26,6 +26,15 @@ double flow_rate(const Space& space, const Eigen::VectorXd& solution, std::strin
 }
 
 template <FlowSpace Space>
+double nitsche_data_flux(const Space& space, const NitscheCondition<Space::dimension>& condition) {
+  double flux = 0.0;
+  space.for_each_boundary_piece(condition.boundary, [&](const auto& values, const auto& points, const auto&) {
+    flux += data_flux(values, std::span(points.normals), condition.velocity);
+  });
+  return flux;
+}
+
+template <FlowSpace Space>
 double mean_pressure(const Space& space, const Eigen::VectorXd& solution, std::string_view boundary) {
   using Unknowns = CellUnknowns<Space::dimension>;
   double pressure_integral = 0.0, measure = 0.0;
@@ -82,6 +91,7 @@ WMBP_FOR_EACH_FLOW_GEOMETRY(WMBP_INSTANTIATE)
 #define WMBP_INSTANTIATE(...)                                                                                   \
   template double flow_rate(const __VA_ARGS__&, const Eigen::VectorXd&, std::string_view);                             \
   template double mean_pressure(const __VA_ARGS__&, const Eigen::VectorXd&, std::string_view);                         \
+  template double nitsche_data_flux(const __VA_ARGS__&, const NitscheCondition<__VA_ARGS__::dimension>&);              \
   template Vector<__VA_ARGS__::dimension> nitsche_force(const __VA_ARGS__&, const FlowParameters&, const Eigen::VectorXd&,    \
                                                   const NitscheCondition<__VA_ARGS__::dimension>&);
 WMBP_FOR_EACH_FLOW_SPACE(WMBP_INSTANTIATE)

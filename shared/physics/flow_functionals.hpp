@@ -29,6 +29,12 @@ namespace wmbp::physics {
 template <FlowSpace Space>
 double flow_rate(const Space& space, const Eigen::VectorXd& solution, std::string_view boundary);
 
+/// Volume flux int g . n of the data g of a Nitsche condition through its boundary [m^3/s]
+/// (planar: [m^2/s]): the flux through a Nitsche boundary that the discrete continuity equation
+/// balances (the adjoint term -(u_h - g, q n) with q = 1).
+template <FlowSpace Space>
+double nitsche_data_flux(const Space& space, const NitscheCondition<Space::dimension>& condition);
+
 /// Mean pressure over a named boundary, int p / int 1 in the measure of the coordinates [Pa].
 template <FlowSpace Space>
 double mean_pressure(const Space& space, const Eigen::VectorXd& solution, std::string_view boundary);
@@ -65,6 +71,7 @@ WMBP_FOR_EACH_FLOW_GEOMETRY(WMBP_DECLARE)
 #define WMBP_DECLARE(...)                                                                                    \
   extern template double flow_rate(const __VA_ARGS__&, const Eigen::VectorXd&, std::string_view);                  \
   extern template double mean_pressure(const __VA_ARGS__&, const Eigen::VectorXd&, std::string_view);              \
+  extern template double nitsche_data_flux(const __VA_ARGS__&, const NitscheCondition<__VA_ARGS__::dimension>&);   \
   extern template Vector<__VA_ARGS__::dimension> nitsche_force(const __VA_ARGS__&, const FlowParameters&,                \
                                                          const Eigen::VectorXd&,                             \
                                                          const NitscheCondition<__VA_ARGS__::dimension>&);

@@ -11,5 +11,29 @@ add_library(wmbp_verification_core
   poiseuille_axisym_case.cpp
   stokes_sphere_case.cpp
   dfg_embedded_case.cpp
+  thin_wall_leak_case.cpp
   verification_cases.cpp)
 target_link_libraries(wmbp_verification_core PUBLIC wmbp_cut wmbp_physics wmbp_verify PRIVATE fmt::fmt)
+
+# Signal analysis of time histories (periods, extremes, high-frequency content) for the unsteady cases.
+add_library(wmbp_signal_analysis signal_analysis.cpp)
+target_link_libraries(wmbp_signal_analysis PUBLIC wmbp_core PRIVATE fmt::fmt)
+target_link_libraries(wmbp_verification_core PUBLIC wmbp_signal_analysis)
+
+# The unsteady cases of issue 4: DFG 2D-2 and the smoothness of a moving cylinder's drag.
+target_sources(wmbp_verification_core PRIVATE dfg_2d2_case.cpp moving_cylinder_case.cpp)
+
+# The structure cases of issue 5 (cantilever modes, annular plate modes, Newmark energy), in a
+# library of their own so that the structure tests do not need the cut-FEM stack.
+add_library(wmbp_verification_structure
+  cantilever_modes_case.cpp
+  annular_plate_reference.cpp
+  annular_plate_case.cpp
+  energy_newmark_case.cpp)
+target_link_libraries(wmbp_verification_structure PUBLIC wmbp_structure wmbp_verify PRIVATE fmt::fmt)
+target_link_libraries(wmbp_verification_core PUBLIC wmbp_verification_structure)
+
+# The unsteady flow cases of issue 4 on the moving-body solver (physics/unsteady_flow_solver.hpp):
+# Womersley flow, the piston's volume balance, manufactured solutions around moving bodies.
+target_sources(wmbp_verification_core PRIVATE womersley_reference.cpp womersley_axisym_case.cpp piston_axisym_case.cpp
+                                              mms_moving_cases.cpp)

@@ -19,10 +19,16 @@ constexpr double height = 0.41, diameter = 0.1, peak_velocity = 0.3, mean_veloci
 const Point<2> centre(0.2, 0.2);
 constexpr physics::FluidProperties fluid{.density = 1.0, .viscosity = 1e-3};
 
-/// The empty channel as .geo text, refined around the (absent) cylinder.
+/// The empty channel as .geo text, refined around the (absent) cylinder: cells of size
+/// near = D / (10 2^level) within 0.07 of its centre, growing linearly to 4 near at 0.3, and in the
+/// band about its circle r = D / 2 a size that starts at near / 2 on the circle and grows at a
+/// slope of 1/4 with the distance |r - D / 2| until it meets the former (2 near away). The band
+/// puts the resolution where the cut cells carry the boundary layer, the Nitsche forces and the
+/// front and back pressures, for 4 % more cells; the mesh still does not fit the cylinder (the
+/// band is graded the same way into the body, whose cells are hidden).
 std::string channel_geometry(int level) {
   const double near = diameter / (10.0 * (1 << level)), far = 4.0 * near;
-  return fmt::format(R"(
+  return fmt::format(R"geo(
 Point(1) = {{0, 0, 0}}; Point(2) = {{2.2, 0, 0}}; Point(3) = {{2.2, 0.41, 0}}; Point(4) = {{0, 0.41, 0}};
 Point(5) = {{0.2, 0.2, 0}};
 Line(1) = {{1, 2}}; Line(2) = {{2, 3}}; Line(3) = {{3, 4}}; Line(4) = {{4, 1}};
@@ -32,10 +38,12 @@ Physical Surface("fluid") = {{1}};
 Field[1] = Distance; Field[1].PointsList = {{5}};
 Field[2] = Threshold; Field[2].InField = 1; Field[2].SizeMin = {0}; Field[2].SizeMax = {1};
 Field[2].DistMin = {2}; Field[2].DistMax = {3};
-Background Field = 2;
+Field[3] = MathEval; Field[3].F = "{4} + {5} * Abs(Sqrt((x - {6})^2 + (y - {7})^2) - {8})";
+Field[4] = Min; Field[4].FieldsList = {{2, 3}};
+Background Field = 4;
 Mesh.MeshSizeExtendFromBoundary = 0; Mesh.MeshSizeFromPoints = 0; Mesh.MeshSizeFromCurvature = 0;
-)",
-                     near, far, 0.07, 0.3);
+)geo",
+                     near, far, 0.07, 0.3, 0.5 * near, 0.25, centre[0], centre[1], 0.5 * diameter);
 }
 
 physics::FlowProblem<2> dfg_problem() {
@@ -72,7 +80,9 @@ EmbeddedDfgResult solve_embedded_dfg(int level) {
   cut::FluidDomain<2> domain(mesh);
   domain.update(levelset::Ball<2>(centre, 0.5 * diameter));
   physics::CutStationaryFlowSolver<2, Planar> solver(domain, dfg_problem());
-  solver.run();
+  // Newton converges quadratically (updates 1e-5, 1e-10, 1e-15): the functionals are converged
+  // to round-off once an update is below 1e-9, and the step after it would only cost a factorisation.
+  solver.run({.tolerance = 1e-9});
   const Vector<2> force = solver.boundary_force(physics::embedded_interface);
   const double scale = 2.0 / (fluid.density * mean_velocity * mean_velocity * diameter);
   const double delta_p = pressure_at(solver.space(), solver.solution(), {0.15, 0.2}) -
@@ -104,7 +114,7 @@ verify::Report dfg_2d1(Effort effort) {
                         {}};
   const physics::FlowPenalties penalties;
   report.notes.push_back(fmt::format("P1-P1, Newton; gamma_v = {}, gamma_div = {}, gamma_p = {}, gamma_g = {}, "
-                                     "gamma_Sigma = {}; h = D / (10 2^level) near the cylinder",
+                                     "gamma_Sigma = {}; h = D / (10 2^level) near the cylinder, half of it on its circle",
                                      penalties.velocity_jump, penalties.divergence_jump, penalties.pressure_jump,
                                      penalties.ghost, penalties.nitsche));
   report.notes.push_back("  level    cells   cut  unknowns  c_D (rel. error)     c_L (rel. error)     "

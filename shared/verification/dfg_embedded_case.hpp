@@ -3,7 +3,8 @@
 /// Schäfer & Turek (1996) 2D-1, steady flow at Re = 20 around a cylinder that the background mesh
 /// does NOT fit: a gmsh mesh of the empty channel [0, 2.2] x [0, 0.41], refined around the cylinder
 /// by a distance field (cells of size D / (10 2^level) within 0.07 of its centre, four times that
-/// beyond 0.3), cut by the level set of the disc of diameter D = 0.1 centred at (0.2, 0.2).
+/// beyond 0.3, and half of it on the circle of the cylinder, graded at a slope of 1/4 away from
+/// it), cut by the level set of the disc of diameter D = 0.1 centred at (0.2, 0.2).
 ///   rho = 1, mu = 1e-3; inflow u = 4 Um y (H - y) / H^2, Um = 0.3; no-slip walls; do-nothing outlet;
 ///   Nitsche no-slip on the cylinder (thesis Eq. 3.36); CIP (Eq. 3.32), ghost penalty (Eq. 3.33);
 ///   Newton from the Stokes solution;

@@ -1,10 +1,19 @@
 #include "verification/verification_cases.hpp"
 
+#include "verification/annular_plate_case.hpp"
+#include "verification/cantilever_modes_case.hpp"
 #include "verification/cut_robustness_case.hpp"
 #include "verification/dfg_embedded_case.hpp"
+#include "verification/energy_newmark_case.hpp"
 #include "verification/poiseuille_axisym_case.hpp"
 #include "verification/stokes_sphere_case.hpp"
+#include "verification/thin_wall_leak_case.hpp"
 #include "verification/poisson_unfitted_cases.hpp"
+#include "verification/womersley_axisym_case.hpp"
+#include "verification/piston_axisym_case.hpp"
+#include "verification/mms_moving_cases.hpp"
+#include "verification/dfg_2d2_case.hpp"
+#include "verification/moving_cylinder_case.hpp"
 
 namespace wmbp::verification {
 
@@ -24,6 +33,35 @@ void register_verification_cases(verify::Registry& registry) {
                 [] { return stokes_sphere_axisym(); }});
   registry.add({"dfg-2d1", "cut-FEM flow: DFG 2D-1 (Re 20) with an embedded cylinder, c_D, c_L, delta_p, 4 levels",
                 [] { return dfg_2d1(); }});
+  registry.add({"thin-wall-leak",
+                "cut-FEM flow: a wall of h/6 between two pressure reservoirs, no flux through it, pressure jump carried",
+                [] { return thin_wall_leak(); }});
+  registry.add({"womersley-axisym",
+                "unsteady cut-FEM flow: Womersley flow (alpha 5) with the pipe wall embedded, flow-rate amplitude and phase",
+                [] { return womersley_axisym(); }});
+  registry.add({"piston-axisym",
+                "unsteady cut-FEM flow: embedded piston oscillating in a tube with an open end, V_out against V_swept",
+                [] { return piston_axisym(); }});
+  registry.add({"mms-moving-2d", "unsteady cut-FEM flow: manufactured solution around a moving disc, BDF1/BDF2 rates",
+                [] { return mms_moving_2d(); }});
+  registry.add({"mms-moving-axisym",
+                "unsteady cut-FEM flow: manufactured axisymmetric solution around a moving sphere, BDF1/BDF2 rates",
+                [] { return mms_moving_axisym(); }});
+  registry.add({"dfg-2d2", "unsteady cut-FEM flow: DFG 2D-2 (Re 100, vortex street) with an embedded cylinder, St, "
+                           "c_D max, c_L max",
+                [] { return dfg_2d2(); }});
+  registry.add({"moving-cylinder-smoothness",
+                "unsteady cut-FEM flow: cylinder carried through the mesh, no spikes in its drag against its own frame",
+                [] { return moving_cylinder_smoothness(); }});
+  registry.add({"cantilever-modes",
+                "structure: three bending frequencies of a thin cantilever (nu = 0.49) vs Euler-Bernoulli, P2 within 1 %",
+                [] { return cantilever_modes(); }});
+  registry.add({"annular-plate-axisym",
+                "structure: axisymmetric modes of a clamped-free annular plate vs the Kirchhoff characteristic equation",
+                [] { return annular_plate_axisym(); }});
+  registry.add({"energy-newmark",
+                "structure: Newmark conserves energy to 1e-8 over 1000 steps, the backward scheme dissipates",
+                [] { return energy_newmark(); }});
 }
 
 }  // namespace wmbp::verification

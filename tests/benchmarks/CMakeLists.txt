@@ -12,3 +12,17 @@ add_executable(benchmark_cut_flow benchmark_cut_flow.cpp)
 target_link_libraries(benchmark_cut_flow PRIVATE wmbp_physics fmt::fmt)
 add_test(NAME benchmark_cut_flow COMMAND benchmark_cut_flow)
 set_tests_properties(benchmark_cut_flow PROPERTIES LABELS benchmark)
+
+# DFG 2D-1 with wmbp's embedded solver and the FreeFEM++ peer dfg_2d1.edp (run as a child process):
+# c_D error and wall time of both, and their ratios.
+find_program(WMBP_FREEFEM_EXECUTABLE NAMES FreeFem++ DOC "FreeFEM++, the peer of the DFG 2D-1 side-by-side benchmark")
+if(WMBP_FREEFEM_EXECUTABLE)
+  add_executable(benchmark_dfg_side_by_side benchmark_dfg_side_by_side.cpp)
+  target_link_libraries(benchmark_dfg_side_by_side PRIVATE wmbp_verification_core fmt::fmt)
+  target_compile_definitions(benchmark_dfg_side_by_side PRIVATE WMBP_SOURCE_DIR="${WMBP_SOURCE_DIR}"
+                             WMBP_FREEFEM="${WMBP_FREEFEM_EXECUTABLE}")
+  add_test(NAME benchmark_dfg_side_by_side COMMAND benchmark_dfg_side_by_side)
+  set_tests_properties(benchmark_dfg_side_by_side PROPERTIES LABELS benchmark)
+else()
+  message(STATUS "FreeFem++ not found: benchmark_dfg_side_by_side is not built")
+endif()

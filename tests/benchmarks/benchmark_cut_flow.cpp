@@ -7,9 +7,12 @@
 // on structured meshes of the unit box with a ball of radius 0.2 embedded: 2D from 10k to 400k
 // triangles, 3D from 10k to 1M tetrahedra. The direct solver's fill grows like n^(4/3) and its
 // memory beyond what is practical in 3D: the 3D solve stops at `largest_3d_solve` cells and the
-// larger meshes report cut and assembly only. Prints the table and the least-squares exponents
+// larger meshes report cut and assembly only, as do all meshes after a solve that fails (UMFPACK
+// out of memory on a shared machine). Prints the table and the least-squares exponents
 // of time against cells; asserts nothing.
-// Sample run: ctest --test-dir build -L benchmark -R benchmark_cut_flow -V
+// Sample run: ctest --test-dir build -L benchmark -R benchmark_cut_flow -V (or build/.../benchmark_cut_flow 3
+// for the 3D table alone)
+#include "core/errors.hpp"
 #include "fem/direct_solver.hpp"
 #include "fem/sparse_assembly.hpp"
 #include "levelset/shapes.hpp"
@@ -20,6 +23,8 @@
 
 #include <chrono>
 #include <cmath>
+#include <optional>
+#include <string_view>
 #include <vector>
 
 namespace {
@@ -70,6 +75,7 @@ void report(const std::vector<int>& divisions_per_axis) {
   centre[0] = 0.4;
   const levelset::Ball<dim> ball(centre, 0.2);
   std::vector<double> cells, cut_times, assembly_times, solved_cells, solve_times;
+  std::optional<std::string> solver_failed;
   fmt::print("dim {}: Stokes past an embedded ball, P1-P1 CIP + ghost penalty + Nitsche\n", dim);
   fmt::print("{:>9} {:>7} {:>10} {:>11} {:>9} {:>13} {:>10}  {:>7}\n", "cells", "cut", "unknowns", "nonzeros", "cut [s]",
              "assembly [s]", "solve [s]", "ns/cell");
@@ -92,15 +98,21 @@ void report(const std::vector<int>& divisions_per_axis) {
     const double assembly_time = seconds_since(start);
 
     std::string solve_column = "skipped";
-    if (dim == 2 || mesh.n_cells() <= largest_3d_solve) {
+    if (!solver_failed && (dim == 2 || mesh.n_cells() <= largest_3d_solve)) {
       start = Clock::now();
-      fem::DirectSolver solver;
-      solver.factorize(system.matrix);
-      const Eigen::VectorXd solution = solver.solve(system.rhs);
-      const double solve_time = seconds_since(start);
-      solve_column = fmt::format("{:.2f}", solve_time);
-      solved_cells.push_back(mesh.n_cells());
-      solve_times.push_back(solve_time);
+      try {
+        fem::DirectSolver solver;
+        solver.factorize(system.matrix);
+        const Eigen::VectorXd solution = solver.solve(system.rhs);
+        const double solve_time = seconds_since(start);
+        solve_column = fmt::format("{:.2f}", solve_time);
+        solved_cells.push_back(mesh.n_cells());
+        solve_times.push_back(solve_time);
+      } catch (const NumericalFailure& failure) {
+        // UMFPACK out of memory: the larger meshes report cut and assembly only
+        solve_column = "failed";
+        solver_failed = failure.what();
+      }
     }
     fmt::print("{:>9} {:>7} {:>10} {:>11} {:>9.3f} {:>13.3f} {:>10}  {:>7.0f}\n", mesh.n_cells(), domain.n_cut_cells(),
                assembler.layout().n_dofs(), system.matrix.nonZeros(), cut_time, assembly_time, solve_column,
@@ -113,15 +125,20 @@ void report(const std::vector<int>& divisions_per_axis) {
   fmt::print("exponents of time against cells: cut {:.3f}, assembly {:.3f}", exponent(cells, cut_times),
              exponent(cells, assembly_times));
   if (solved_cells.size() >= 2) fmt::print(", solve {:.3f} (over {} meshes)", exponent(solved_cells, solve_times), solved_cells.size());
-  if (solved_cells.size() < cells.size())
+  if (solver_failed)
+    fmt::print("\ndirect solve stopped at the first failure, larger meshes report cut and assembly only:\n  {}",
+               *solver_failed);
+  else if (solved_cells.size() < cells.size())
     fmt::print("\n3D direct solve stopped above {} cells: LU fill and memory grow too fast for a direct solver", largest_3d_solve);
   fmt::print("\n\n");
 }
 
 }  // namespace
 
-int main() {
+/// Without arguments both tables; `benchmark_cut_flow 2` or `benchmark_cut_flow 3` only one.
+int main(int argc, char** argv) {
+  const std::string_view only = argc > 1 ? argv[1] : "";
   // 2D: 10k, 25k, 50k, 100k, 200k, 400k triangles; 3D: 10k, 30k, 100k, 300k, 1M tetrahedra
-  report<2>({71, 112, 158, 224, 316, 447});
-  report<3>({12, 17, 26, 37, 55});
+  if (only != "3") report<2>({71, 112, 158, 224, 316, 447});
+  if (only != "2") report<3>({12, 17, 26, 37, 55});
 }

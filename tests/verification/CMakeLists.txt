@@ -5,3 +5,21 @@ wmbp_add_test(verification_cases_full_test SOURCES verification_cases_full_test.
               LABELS verification)
 wmbp_add_test(verification_thin_wall_test SOURCES thin_wall_test.cpp LIBS wmbp_verification_core)
 wmbp_add_test(verification_planar_cut_reference_test SOURCES planar_cut_reference_test.cpp LIBS wmbp_verification_core)
+wmbp_add_test(verification_signal_analysis_test SOURCES signal_analysis_test.cpp LIBS wmbp_signal_analysis)
+# The unsteady flow cases of issue 4: quick versions in CI, full ones with the label `verification`.
+wmbp_add_test(verification_womersley_axisym_test SOURCES womersley_axisym_test.cpp LIBS wmbp_verification_core)
+wmbp_add_test(verification_piston_axisym_test SOURCES piston_axisym_test.cpp LIBS wmbp_verification_core)
+wmbp_add_test(verification_mms_moving_test SOURCES mms_moving_test.cpp LIBS wmbp_verification_core)
+wmbp_add_test(verification_womersley_axisym_full_test SOURCES womersley_axisym_full_test.cpp
+              LIBS wmbp_verification_core LABELS verification)
+wmbp_add_test(verification_piston_axisym_full_test SOURCES piston_axisym_full_test.cpp LIBS wmbp_verification_core
+              LABELS verification)
+wmbp_add_test(verification_mms_moving_full_test SOURCES mms_moving_full_test.cpp LIBS wmbp_verification_core
+              LABELS verification)
+# dfg-2d2 and moving-cylinder-smoothness (issue 4): quick versions in CI, full ones labelled `verification`.
+wmbp_add_test(verification_dfg_2d2_test SOURCES dfg_2d2_case_test.cpp LIBS wmbp_verification_core)
+wmbp_add_test(verification_dfg_2d2_full_test SOURCES dfg_2d2_case_full_test.cpp LIBS wmbp_verification_core
+              LABELS verification)
+wmbp_add_test(verification_moving_cylinder_test SOURCES moving_cylinder_case_test.cpp LIBS wmbp_verification_core)
+wmbp_add_test(verification_moving_cylinder_full_test SOURCES moving_cylinder_case_full_test.cpp
+              LIBS wmbp_verification_core LABELS verification)

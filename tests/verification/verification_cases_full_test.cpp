@@ -3,6 +3,7 @@
 #include "verification/dfg_embedded_case.hpp"
 #include "verification/poiseuille_axisym_case.hpp"
 #include "verification/stokes_sphere_case.hpp"
+#include "verification/thin_wall_leak_case.hpp"
 #include "verification/poisson_unfitted_cases.hpp"
 #include "verification_test_support.hpp"
 
@@ -22,6 +23,8 @@ TEST(PoiseuilleAxisymVerification, EmbeddedPipeWall) { expect_passed(poiseuille_
 TEST(StokesSphereAxisymVerification, DragWithHabermanSayreWallCorrection) { expect_passed(stokes_sphere_axisym(Effort::full)); }
 
 TEST(DfgEmbeddedVerification, DragLiftAndPressureDifference) { expect_passed(dfg_2d1(Effort::full)); }
+
+TEST(ThinWallLeakVerification, NoFluxThroughTheWallAndPressureJumpCarried) { expect_passed(thin_wall_leak(Effort::full)); }
 
 }  // namespace
 }  // namespace wmbp::verification::test

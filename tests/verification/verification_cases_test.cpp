@@ -4,6 +4,7 @@
 #include "verification/dfg_embedded_case.hpp"
 #include "verification/poiseuille_axisym_case.hpp"
 #include "verification/stokes_sphere_case.hpp"
+#include "verification/thin_wall_leak_case.hpp"
 #include "verification/poisson_unfitted_cases.hpp"
 #include "verification_test_support.hpp"
 
@@ -27,6 +28,8 @@ TEST(PoiseuilleAxisymQuick, EmbeddedPipeWallFlowRateAndSecondOrder) {
 TEST(StokesSphereAxisymQuick, DragWithHabermanSayreWallCorrection) { expect_passed(stokes_sphere_axisym(Effort::quick)); }
 
 TEST(DfgEmbeddedQuick, DragLiftAndPressureDifference) { expect_passed(dfg_2d1(Effort::quick)); }
+
+TEST(ThinWallLeakQuick, NoFluxThroughTheWallAndPressureJumpCarried) { expect_passed(thin_wall_leak(Effort::quick)); }
 
 }  // namespace
 }  // namespace wmbp::verification::test

@@ -1,0 +1,254 @@
+#include "physics/unsteady_flow_solver.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "core/errors.hpp"
+#include "fem/sparse_assembly.hpp"
+#include "physics/flow_functionals.hpp"
+
+namespace wmbp::physics {
+namespace {
+
+/// Adds the wall time from construction to the end of the scope to a total [s].
+class ScopedTimer {
+ public:
+  explicit ScopedTimer(double& total) : total_(&total), start_(std::chrono::steady_clock::now()) {}
+  ~ScopedTimer() { *total_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
+  ScopedTimer(const ScopedTimer&) = delete;
+  ScopedTimer& operator=(const ScopedTimer&) = delete;
+
+ private:
+  double* total_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+template <int dim>
+const NitscheCondition<dim>* find_nitsche(const FlowBoundaryConditions<dim>& conditions, std::string_view boundary) {
+  const auto& nitsche = conditions.nitsche;
+  const auto found =
+      std::find_if(nitsche.begin(), nitsche.end(), [&](const auto& c) { return c.boundary == boundary; });
+  return found == nitsche.end() ? nullptr : &*found;
+}
+
+/// The consistent outward flux through a boundary: that of the Nitsche data, or of u_h.
+template <class Space>
+double consistent_flow_rate(const Space& space, const Eigen::VectorXd& solution,
+                            const FlowBoundaryConditions<Space::dimension>& conditions, std::string_view boundary) {
+  if (const auto* weak = find_nitsche(conditions, boundary)) return nitsche_data_flux(space, *weak);
+  return flow_rate(space, solution, boundary);
+}
+
+}  // namespace
+
+template <int dim, fem::CoordinateSystem Coords>
+CutUnsteadyFlowSolver<dim, Coords>::CutUnsteadyFlowSolver(const mesh::SimplexMesh<dim>& background,
+                                                          MovingBodies<dim> bodies, UnsteadyFlowProblem<dim> problem,
+                                                          TimeSteppingSettings settings,
+                                                          const cut::FluidDomainOptions& domain_options)
+    : background_(&background),
+      bodies_(std::move(bodies)),
+      problem_(std::move(problem)),
+      settings_(settings),
+      previous_(std::make_unique<cut::FluidDomain<dim>>(background, domain_options)),
+      current_(std::make_unique<cut::FluidDomain<dim>>(background, domain_options)) {
+  if (!bodies_.level_set) throw std::invalid_argument("unsteady flow: no level set of the bodies");
+}
+
+template <int dim, fem::CoordinateSystem Coords>
+CutUnsteadyFlowSolver<dim, Coords>::~CutUnsteadyFlowSolver() = default;
+
+template <int dim, fem::CoordinateSystem Coords>
+void CutUnsteadyFlowSolver<dim, Coords>::initialise(double time0_s, const VectorField<dim>& velocity) {
+  time_s_ = time0_s;
+  if (bodies_.move_to) bodies_.move_to(time0_s);
+  current_->update(*bodies_.level_set);
+  assembler_.emplace(*current_, problem_.parameters);
+  const fem::BlockLayout& layout = space().layout();
+  solution_ = Eigen::VectorXd::Zero(layout.n_dofs());
+  if (velocity)
+    for (Index d = 0; d < current_->n_dofs(); ++d) {
+      if (current_->is_hidden(d)) continue;
+      const Vector<dim> value = velocity(current_->dof_point(d));
+      for (int c = 0; c < dim; ++c) solution_[layout.global(c, d)] = value[c];
+    }
+  older_velocity_.resize(0);
+  diagnostics_ = {};
+  diagnostics_.time_s = time0_s;
+  diagnostics_.n_dofs = layout.n_dofs();
+}
+
+template <int dim, fem::CoordinateSystem Coords>
+void CutUnsteadyFlowSolver<dim, Coords>::move_and_cut(double time_s) {
+  bodies_.move_to(time_s);
+  std::swap(previous_, current_);
+  current_->update(*bodies_.level_set);
+}
+
+template <int dim, fem::CoordinateSystem Coords>
+void CutUnsteadyFlowSolver<dim, Coords>::change_dofs() {
+  transfer_.plan(*previous_, *current_);
+  diagnostics_.transfer = transfer_.statistics();
+  const Eigen::Index previous_velocity_size = dim * previous_->n_dofs();
+  const Eigen::VectorXd velocity = transfer_.carry(solution_.head(previous_velocity_size).eval(), dim);
+  if (older_velocity_.size() > 0) older_velocity_ = transfer_.carry(older_velocity_, dim);
+  assembler_.emplace(*current_, problem_.parameters);
+  // The pressure is not part of the history of either scheme: it starts again from zero.
+  solution_ = Eigen::VectorXd::Zero(space().layout().n_dofs());
+  solution_.head(velocity.size()) = velocity;
+}
+
+template <int dim, fem::CoordinateSystem Coords>
+FlowProblem<dim> CutUnsteadyFlowSolver<dim, Coords>::problem_at(double time_s) const {
+  FlowProblem<dim> problem{.parameters = problem_.parameters, .convection = problem_.convection};
+  if (problem_.boundary_conditions) problem.boundary_conditions = problem_.boundary_conditions(time_s);
+  if (problem_.body_force)
+    problem.body_force = [force = problem_.body_force, time_s](const Point<dim>& x) { return force(x, time_s); };
+  return problem;
+}
+
+template <int dim, fem::CoordinateSystem Coords>
+LinearSystem CutUnsteadyFlowSolver<dim, Coords>::assemble_step(const FlowProblem<dim>& problem,
+                                                               const Eigen::VectorXd& convective,
+                                                               Linearisation linearisation) const {
+  LinearSystem system =
+      assembler_->assemble(problem, stabilisation_velocity_, problem.convection ? &convective : nullptr, linearisation);
+  assembler_->add_time_derivative(system, time_derivative_coefficient_, history_);
+  if (problem.convection)
+    for (const std::string& boundary : problem_.backflow_stabilised)
+      assembler_->add_backflow(system, boundary, convective, problem_.backflow_coefficient);
+  return system;
+}
+
+template <int dim, fem::CoordinateSystem Coords>
+Eigen::VectorXd CutUnsteadyFlowSolver<dim, Coords>::solve(LinearSystem system,
+                                                          const DirichletConstraints& constraints) {
+  fem::apply_dirichlet(system.matrix, system.rhs, constraints.dofs, constraints.values);
+  solver_.factorize(system.matrix, time_s_);
+  return solver_.solve(system.rhs);
+}
+
+template <int dim, fem::CoordinateSystem Coords>
+const StepDiagnostics& CutUnsteadyFlowSolver<dim, Coords>::step(double time_step_s) {
+  if (!(time_step_s > 0.0)) throw std::invalid_argument("unsteady flow: the time step must be positive");
+  if (!assembler_) throw std::logic_error("unsteady flow: step() before initialise()");
+  const double volume_before = fluid_volume();
+  const double time_s = time_s_ + time_step_s;
+  diagnostics_ = {};
+  diagnostics_.time_s = time_s;
+  diagnostics_.time_step_s = time_step_s;
+  StepTimings& timings = diagnostics_.timings;
+  if (bodies_.move_to) {
+    {
+      ScopedTimer timer(timings.cutting);
+      move_and_cut(time_s);
+    }
+    ScopedTimer timer(timings.transfer);
+    change_dofs();
+  }
+
+  const fem::BlockLayout& layout = space().layout();
+  const Eigen::Index n_velocity = dim * layout.scalar_dofs;
+  const Eigen::VectorXd velocity = solution_.head(n_velocity);
+  const bool second_order = settings_.scheme == TimeScheme::bdf2 && older_velocity_.size() > 0;
+  diagnostics_.scheme = second_order ? TimeScheme::bdf2 : TimeScheme::bdf1;
+  history_ = Eigen::VectorXd::Zero(layout.n_dofs());
+  Eigen::VectorXd convective = Eigen::VectorXd::Zero(layout.n_dofs());
+  if (second_order) {
+    time_derivative_coefficient_ = 1.5 / time_step_s;
+    history_.head(n_velocity) = (2.0 * velocity - 0.5 * older_velocity_) / time_step_s;
+    convective.head(n_velocity) = 2.0 * velocity - older_velocity_;
+  } else {
+    time_derivative_coefficient_ = 1.0 / time_step_s;
+    history_.head(n_velocity) = velocity / time_step_s;
+    convective.head(n_velocity) = velocity;
+  }
+  stabilisation_velocity_ = convective;
+
+  const FlowProblem<dim> problem = problem_at(time_s);
+  const DirichletConstraints constraints = space().constraints(problem.boundary_conditions.velocity);
+  const auto solve_around = [&](const Eigen::VectorXd& around, Linearisation linearisation) {
+    LinearSystem system = [&] {
+      ScopedTimer timer(timings.assembly);
+      return assemble_step(problem, around, linearisation);
+    }();
+    ScopedTimer timer(timings.solve);
+    return solve(std::move(system), constraints);
+  };
+
+  Eigen::VectorXd next = solve_around(convective, Linearisation::picard);
+  if (problem.convection && settings_.convection == ConvectionStep::implicit) {
+    const NonlinearSolverSettings& nonlinear = settings_.nonlinear;
+    bool converged = false;
+    double update = 0.0;
+    for (int k = 1; k < nonlinear.max_iterations && !converged; ++k) {
+      Eigen::VectorXd iterate = solve_around(next, nonlinear.linearisation);
+      update = (iterate.head(n_velocity) - next.head(n_velocity)).norm() / iterate.head(n_velocity).norm();
+      next = std::move(iterate);
+      diagnostics_.nonlinear_iterations = k + 1;
+      converged = update <= nonlinear.tolerance;
+    }
+    if (!converged)
+      throw NumericalFailure(time_s, fmt::format("unsteady flow: the implicit step did not converge in {} iterations "
+                                                 "(last relative update {:.3e})",
+                                                 nonlinear.max_iterations, update));
+  }
+
+  older_velocity_ = velocity;
+  solution_ = std::move(next);
+  time_s_ = time_s;
+  diagnostics_.n_dofs = layout.n_dofs();
+  diagnostics_.net_outflow = consistent_net_outflow();
+  diagnostics_.fluid_volume_change = fluid_volume() - volume_before;
+  return diagnostics_;
+}
+
+template <int dim, fem::CoordinateSystem Coords>
+double CutUnsteadyFlowSolver<dim, Coords>::consistent_net_outflow() const {
+  const FlowBoundaryConditions<dim> conditions = problem_at(time_s_).boundary_conditions;
+  double outflow = consistent_flow_rate(space(), solution_, conditions, embedded_interface);
+  for (const auto& [name, tag] : background_->facet_tag_names().entries())
+    outflow += consistent_flow_rate(space(), solution_, conditions, name);
+  return outflow;
+}
+
+template <int dim, fem::CoordinateSystem Coords>
+double CutUnsteadyFlowSolver<dim, Coords>::flow_rate(std::string_view boundary) const {
+  return consistent_flow_rate(space(), solution_, problem_at(time_s_).boundary_conditions, boundary);
+}
+
+template <int dim, fem::CoordinateSystem Coords>
+double CutUnsteadyFlowSolver<dim, Coords>::mean_pressure(std::string_view boundary) const {
+  return physics::mean_pressure(space(), solution_, boundary);
+}
+
+template <int dim, fem::CoordinateSystem Coords>
+auto CutUnsteadyFlowSolver<dim, Coords>::boundary_force(std::string_view boundary) const -> Vector<dim> {
+  const FlowProblem<dim> problem = problem_at(time_s_);
+  if (const auto* weak = find_nitsche(problem.boundary_conditions, boundary))
+    return nitsche_force(space(), problem_.parameters, solution_, *weak);
+  // The residual of the system the step solved: around u* (semi-implicit) or the solution itself.
+  const bool implicit = settings_.convection == ConvectionStep::implicit;
+  const LinearSystem system =
+      assemble_step(problem, implicit ? solution_ : stabilisation_velocity_, Linearisation::picard);
+  const Eigen::VectorXd residual = system.matrix * solution_ - system.rhs;
+  return reaction_force<dim>(residual, space().layout(), space().boundary_dofs(boundary));
+}
+
+template <int dim, fem::CoordinateSystem Coords>
+double CutUnsteadyFlowSolver<dim, Coords>::fluid_volume() const {
+  double volume = 0.0;
+  space().for_each_cell([&](const auto& values, const auto&) {
+    for (int q = 0; q < values.n_points(); ++q) volume += values.JxW(q);
+  });
+  return volume;
+}
+
+#define WMBP_INSTANTIATE(dim, Coords) template class CutUnsteadyFlowSolver<dim, Coords>;
+WMBP_FOR_EACH_FLOW_GEOMETRY(WMBP_INSTANTIATE)
+#undef WMBP_INSTANTIATE
+
+}  // namespace wmbp::physics

@@ -1,0 +1,90 @@
+#pragma once
+/// Time integration of the semi-discrete structure  M d'' + K d = 0  with prescribed motion on the
+/// constrained dofs (thesis Eq. 3.2c, 3.29). Each scheme factorises its effective matrix once, so a
+/// time step is one back substitution.
+///
+/// NewmarkScheme, average acceleration (beta = 1/4, gamma = 1/2):
+///   (M / (beta dt^2) + K) d^{n+1} = M (d^n / (beta dt^2) + v^n / (beta dt) + (1/(2 beta) - 1) a^n),
+///   a^{n+1} = (d^{n+1} - d^n) / (beta dt^2) - v^n / (beta dt) - (1/(2 beta) - 1) a^n,
+///   v^{n+1} = v^n + dt ((1 - gamma) a^n + gamma a^{n+1});
+/// second order, unconditionally stable and, without forcing and with fixed constraints, it
+/// conserves E = v^T M v / 2 + d^T K d / 2 exactly.
+///
+/// BackwardScheme, the thesis's scheme (the structure terms of Eqs. 3.34 and 3.38):
+///   (M / dt^2 + K) d^{n+1} = M (2 d^n - d^{n-1}) / dt^2,   v^{n+1} = (d^{n+1} - d^n) / dt;
+/// first order and dissipative: E^{n+1} - E^n = -|v^{n+1} - v^n|_M^2 / 2 - |d^{n+1} - d^n|_K^2 / 2
+/// with E^n = |v^n|_M^2 / 2 + |d^n|_K^2 / 2. The start uses d^{-1} = d^0 - dt v^0.
+#include "structure/constrained_solver.hpp"
+#include "structure/dirichlet_motion.hpp"
+#include "structure/structure_matrices.hpp"
+
+
+namespace wmbp::structure {
+
+struct StructureState {
+  double time = 0.0;              ///< t [s]
+  Eigen::VectorXd displacement;   ///< d [m]
+  Eigen::VectorXd velocity;       ///< d' [m/s]
+  Eigen::VectorXd acceleration;   ///< d'' [m/s^2]
+};
+
+struct MechanicalEnergy {
+  double kinetic;  ///< v^T M v / 2 [J]
+  double elastic;  ///< d^T K d / 2 [J]
+  double total() const { return kinetic + elastic; }
+};
+
+MechanicalEnergy mechanical_energy(const StructureMatrices& matrices, const StructureState& state);
+
+template <int dim>
+class NewmarkScheme {
+ public:
+  static constexpr double beta = 0.25;
+  static constexpr double gamma = 0.5;
+
+  /// Starts from `initial` displacement and velocity (its acceleration is computed from the
+  /// equation of motion and, on the constrained dofs, from the prescribed history). The matrices
+  /// and the motion must outlive the scheme. `time_step` dt [s].
+  NewmarkScheme(const StructureMatrices& matrices, const DirichletMotion<dim>& motion, double time_step,
+                StructureState initial);
+
+  /// Advances by one time step.
+  void step();
+  const StructureState& state() const { return state_; }
+  double time_step() const { return time_step_; }
+
+ private:
+  const StructureMatrices* matrices_;
+  const DirichletMotion<dim>* motion_;
+  double time_step_;
+  ConstrainedSolver solver_;
+  StructureState state_;
+};
+
+template <int dim>
+class BackwardScheme {
+ public:
+  /// Starts from `initial` displacement and velocity; the matrices and the motion must outlive
+  /// the scheme. `time_step` dt [s].
+  BackwardScheme(const StructureMatrices& matrices, const DirichletMotion<dim>& motion, double time_step,
+                 StructureState initial);
+
+  void step();
+  const StructureState& state() const { return state_; }
+  double time_step() const { return time_step_; }
+
+ private:
+  const StructureMatrices* matrices_;
+  const DirichletMotion<dim>* motion_;
+  double time_step_;
+  ConstrainedSolver solver_;
+  StructureState state_;
+  Eigen::VectorXd previous_displacement_;
+};
+
+extern template class NewmarkScheme<2>;
+extern template class NewmarkScheme<3>;
+extern template class BackwardScheme<2>;
+extern template class BackwardScheme<3>;
+
+}  // namespace wmbp::structure

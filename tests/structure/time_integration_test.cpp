@@ -1,0 +1,145 @@
+// Time integration of the structure: a standing compression wave driven by a moving boundary
+// (prescribed motion of one end, sliding supports on the sides) against its exact solution, with
+// Newmark's second and the backward scheme's first order in time; energy conservation of Newmark
+// and monotone dissipation of the backward scheme in axisymmetry and 3D.
+#include "mesh/structured_mesh.hpp"
+#include "structure/elastic_structure.hpp"
+#include "support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+namespace wmbp::structure::testing {
+namespace {
+
+const ElasticMaterial material = ElasticMaterial::from_young_poisson(1.0e6, 0.3, 1000.0);
+
+/// A strip [0, L] x [0, H] with u_y = 0 on the sides y = 0, H, u_x = 0 at x = 0 and
+/// u_x = A sin(omega t) at x = L: a 1D compression wave of speed c = sqrt((lambda + 2 mu) / rho),
+///   u_x(x, t) = A sin(k x) / sin(k L) sin(omega t),  k = omega / c,
+/// started from its own initial state (u = 0, v = A omega sin(kx) / sin(kL)).
+struct DrivenStrip {
+  static constexpr double length = 1.0, height = 0.1, amplitude = 1e-3;
+  double wave_speed = std::sqrt((material.lambda + 2.0 * material.mu) / material.density);
+  double omega = 1.5 * wave_speed / length;  // k L = 1.5, below the first resonance pi / 2
+  double k = omega / wave_speed;
+
+  double exact(double x, double t) const { return amplitude * std::sin(k * x) / std::sin(k * length) * std::sin(omega * t); }
+  double exact_velocity(double x, double t) const {
+    return amplitude * omega * std::sin(k * x) / std::sin(k * length) * std::cos(omega * t);
+  }
+};
+
+template <template <int> class Scheme>
+double driven_strip_error(int steps_per_period) {
+  const DrivenStrip strip;
+  const auto mesh = mesh::structured_simplex_mesh<2>({0.0, 0.0}, {strip.length, strip.height}, {40, 2});
+  const double omega = strip.omega;
+  const ElasticStructure<2> structure(
+      mesh, material,
+      {held<2>("left", {true, false}), held<2>("bottom", {false, true}), held<2>("top", {false, true}),
+       PrescribedMotion<2>{"right", {true, false}, [=](const Point<2>&, double t) {
+                             return Vector<2>(DrivenStrip::amplitude * std::sin(omega * t), 0.0);
+                           }}});
+  auto initial = structure.at_rest(0.0);
+  initial.velocity = interpolate_displacement<2>(structure.dofs(), [&](const Point<2>& x) {
+    return Vector<2>(strip.exact_velocity(x[0], 0.0), 0.0);
+  });
+  const double period = 2.0 * std::numbers::pi / omega;
+  Scheme<2> scheme(structure.matrices(), structure.motion(), period / steps_per_period, initial);
+  // a quarter period: the displacement is at its maximum
+  for (int n = 0; n < steps_per_period / 4; ++n) scheme.step();
+  const Eigen::VectorXd exact = interpolate_displacement<2>(structure.dofs(), [&](const Point<2>& x) {
+    return Vector<2>(strip.exact(x[0], scheme.state().time), 0.0);
+  });
+  return (scheme.state().displacement - exact).template lpNorm<Eigen::Infinity>() / exact.template lpNorm<Eigen::Infinity>();
+}
+
+TEST(StructureTimeIntegration, NewmarkIsSecondOrderWithMovingBoundary) {
+  const double coarse = driven_strip_error<NewmarkScheme>(32), fine = driven_strip_error<NewmarkScheme>(64);
+  std::printf("Newmark driven strip: error %.3e (T/32), %.3e (T/64)\n", coarse, fine);
+  EXPECT_LT(fine, 5e-3);
+  EXPECT_NEAR(std::log2(coarse / fine), 2.0, 0.15);
+}
+
+TEST(StructureTimeIntegration, BackwardSchemeIsFirstOrderWithMovingBoundary) {
+  const double coarse = driven_strip_error<BackwardScheme>(128), fine = driven_strip_error<BackwardScheme>(256);
+  std::printf("backward driven strip: error %.3e (T/128), %.3e (T/256)\n", coarse, fine);
+  EXPECT_NEAR(std::log2(coarse / fine), 1.0, 0.15);
+}
+
+TEST(StructureTimeIntegration, SlowHolderMotionCarriesTheAxisymmetricPlateRigidly) {
+  // an annular plate driven at its outer edge by the holder motion phi(t) = Phi/2 sin(2 pi f t) e_z
+  // (thesis Eq. 3.4) far below its first resonance follows rigidly, up to O((f / f_1)^2)
+  const auto mesh = mesh::structured_simplex_mesh<2>({5e-3, 0.0}, {10e-3, 1e-3}, {10, 2});
+  const double half_stroke = 0.5e-3;
+  const ElasticStructure<2, fem::Axisymmetric> clamped_plate(mesh, material, {clamped<2>("right")});
+  const double frequency = clamped_plate.modes(1).frequency(0) / 50.0;
+  const double omega = 2.0 * std::numbers::pi * frequency;
+  const ElasticStructure<2, fem::Axisymmetric> plate(
+      mesh, material, {translated<2>("right", [=](double t) { return Vector<2>(0.0, half_stroke * std::sin(omega * t)); })});
+  auto initial = plate.at_rest(0.0);
+  initial.velocity = interpolate_displacement<2>(plate.dofs(), [=](const Point<2>&) { return Vector<2>(0.0, half_stroke * omega); });
+  NewmarkScheme<2> newmark(plate.matrices(), plate.motion(), 0.25 / frequency / 100, initial);
+  for (int n = 0; n < 100; ++n) newmark.step();
+  EXPECT_NEAR(newmark.state().time * frequency, 0.25, 1e-12);
+  const Eigen::VectorXd rigid = interpolate_displacement<2>(plate.dofs(), [=](const Point<2>&) { return Vector<2>(0.0, half_stroke); });
+  EXPECT_LT((newmark.state().displacement - rigid).lpNorm<Eigen::Infinity>(), 1e-2 * half_stroke);
+}
+
+/// Energy after each of `steps` steps from rest with the initial displacement `initial`.
+template <template <int> class Scheme, int dim, class Coords>
+std::vector<double> energy_history(const ElasticStructure<dim, Coords>& structure,
+                                   const std::function<Vector<dim>(const Point<dim>&)>& initial, int steps) {
+  auto state = structure.at_rest(0.0);
+  state.displacement = interpolate_displacement<dim>(structure.dofs(), initial);
+  for (const Index dof : structure.motion().dofs()) state.displacement[dof] = 0.0;
+  const double period = 1.0 / structure.modes(1).frequency(0);
+  Scheme<dim> scheme(structure.matrices(), structure.motion(), period / 20, state);
+  std::vector<double> energy{mechanical_energy(structure.matrices(), scheme.state()).total()};
+  for (int n = 0; n < steps; ++n) {
+    scheme.step();
+    energy.push_back(mechanical_energy(structure.matrices(), scheme.state()).total());
+  }
+  return energy;
+}
+
+template <int dim, class Coords>
+void expect_newmark_conserves_and_backward_dissipates(const ElasticStructure<dim, Coords>& structure,
+                                                      const std::function<Vector<dim>(const Point<dim>&)>& initial) {
+  const auto newmark = energy_history<NewmarkScheme>(structure, initial, 200);
+  for (const double energy : newmark) EXPECT_NEAR(energy / newmark.front(), 1.0, 1e-10);
+  const auto backward = energy_history<BackwardScheme>(structure, initial, 200);
+  for (std::size_t n = 1; n < backward.size(); ++n) EXPECT_LE(backward[n], backward[n - 1] * (1.0 + 1e-13));
+  EXPECT_LT(backward.back(), 0.9 * backward.front());
+}
+
+TEST(StructureTimeIntegration, EnergyAxisymmetricRing) {
+  // a thick ring r in [0.5, 1], z in [0, 0.4], clamped at its bottom, with a P1 mesh too
+  const auto mesh = mesh::structured_simplex_mesh<2>({0.5, 0.0}, {1.0, 0.4}, {5, 4});
+  for (const int degree : {1, 2}) {
+    const ElasticStructure<2, fem::Axisymmetric> ring(mesh, material, {clamped<2>("bottom")}, degree);
+    expect_newmark_conserves_and_backward_dissipates<2, fem::Axisymmetric>(
+        ring, [](const Point<2>& x) { return Vector<2>(1e-3 * x[1] * x[1], 2e-3 * x[0] * x[1]); });
+  }
+}
+
+TEST(StructureTimeIntegration, EnergyAxisymmetricDiscOnTheAxis) {
+  // a disc touching the axis, u_r = 0 held there, clamped at its rim
+  const auto mesh = mesh::structured_simplex_mesh<2>({0.0, 0.0}, {1.0, 0.2}, {6, 2});
+  const ElasticStructure<2, fem::Axisymmetric> disc(mesh, material, {clamped<2>("right")});
+  expect_newmark_conserves_and_backward_dissipates<2, fem::Axisymmetric>(
+      disc, [](const Point<2>& x) { return Vector<2>(1e-3 * x[0], 1e-3 * (1.0 - x[0] * x[0])); });
+}
+
+TEST(StructureTimeIntegration, EnergySpatialBlock) {
+  const auto mesh = mesh::structured_simplex_mesh<3>({0.0, 0.0, 0.0}, {1.0, 0.3, 0.3}, {4, 1, 1});
+  const ElasticStructure<3> block(mesh, material, {clamped<3>("left")});
+  expect_newmark_conserves_and_backward_dissipates<3, fem::Cartesian<3>>(
+      block, [](const Point<3>& x) { return Vector<3>(0.0, 1e-3 * x[0] * x[0], 5e-4 * x[0]); });
+}
+
+}  // namespace
+}  // namespace wmbp::structure::testing
