@@ -9,7 +9,12 @@ function(wmbp_add_test name)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE WMBP_SOURCE_DIR="${WMBP_SOURCE_DIR}"
                                              WMBP_EXECUTABLE="$<TARGET_FILE:wmbp>")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
+  if(ARG_LABELS)
+    # long verification sequences (dfg-2d2 runs for many minutes) get more than CTest's default 1500 s
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT 7200)
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()
 
 add_subdirectory(mesh)
