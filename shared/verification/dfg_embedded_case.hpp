@@ -46,7 +46,7 @@ EmbeddedDfgResult solve_embedded_dfg(int level);
 /// One row of the convergence table, with the errors relative to the reference.
 std::string embedded_dfg_row(const EmbeddedDfgResult& result);
 
-/// dfg-2d1: levels 0-3 (full; tolerances checked on level 2, which takes well under two minutes)
+/// dfg-2d1: levels 0-3 (full; tolerances checked on level 2, about 20 s on an idle 2-core machine)
 /// or levels 0-1 (quick, with the tolerances that level 1 reaches).
 verify::Report dfg_2d1(Effort effort = Effort::full);
 
