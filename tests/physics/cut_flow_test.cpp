@@ -13,6 +13,7 @@
 //     force on the body equals minus the cell, CIP and ghost-penalty residual tested with
 //     w_h = e_k on the cells that carry the interface (flow_functionals.hpp).
 #include "fem/sparse_assembly.hpp"
+#include "penalty_properties.hpp"
 #include "levelset/booleans.hpp"
 #include "levelset/shapes.hpp"
 #include "mesh/structured_mesh.hpp"
@@ -137,16 +138,7 @@ template <class Coords>
 class CutPenalties : public ::testing::Test {};
 TYPED_TEST_SUITE(CutPenalties, CoordinateSystems);
 
-/// Expects M x = 0 for linear x, M symmetric and positive semi-definite.
-void expect_penalty_properties(const Eigen::SparseMatrix<double>& matrix, const Eigen::VectorXd& linear_field) {
-  const Eigen::MatrixXd dense(matrix);
-  const double scale = dense.norm();
-  ASSERT_GT(scale, 0.0);
-  EXPECT_LT((dense * linear_field).norm(), 1e-12 * scale * linear_field.norm());
-  EXPECT_LT((dense - dense.transpose()).norm(), 1e-14 * scale);
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> spectrum(dense);
-  EXPECT_GT(spectrum.eigenvalues().minCoeff(), -1e-12 * spectrum.eigenvalues().maxCoeff());
-}
+using testing::expect_penalty_properties;
 
 TYPED_TEST(CutPenalties, VanishOnLinearFieldsAndArePositiveSemiDefinite) {
   constexpr int dim = TypeParam::dimension;

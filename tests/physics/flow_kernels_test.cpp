@@ -7,6 +7,7 @@
 //     facet, (C(w) v, v) equals the outer boundary flux rho/2 int (w . n) |v|^2.
 #include "fem/affine_map.hpp"
 #include "fem/sparse_assembly.hpp"
+#include "penalty_properties.hpp"
 #include "flow_test_support.hpp"
 #include "physics/flow_facet_kernels.hpp"
 #include "physics/vector_basis.hpp"
@@ -125,16 +126,7 @@ TYPED_TEST(NavierStokesKernels, RigidMotionsDoNotDissipateAndSolenoidalFieldsDoN
   }
 }
 
-/// Expects M x = 0 for linear x, M symmetric and positive semi-definite.
-void expect_penalty_properties(const Eigen::SparseMatrix<double>& matrix, const Eigen::VectorXd& linear_field) {
-  const Eigen::MatrixXd dense(matrix);
-  const double scale = dense.norm();
-  ASSERT_GT(scale, 0.0);
-  EXPECT_LT((dense * linear_field).norm(), 1e-12 * scale * linear_field.norm());
-  EXPECT_LT((dense - dense.transpose()).norm(), 1e-14 * scale);
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> spectrum(dense);
-  EXPECT_GT(spectrum.eigenvalues().minCoeff(), -1e-12 * spectrum.eigenvalues().maxCoeff());
-}
+using testing::expect_penalty_properties;
 
 TYPED_TEST(NavierStokesKernels, PenaltiesVanishOnLinearFieldsAndArePositiveSemiDefinite) {
   constexpr int dim = TypeParam::dimension;
