@@ -1,5 +1,7 @@
 #include "fem/lagrange.hpp"
 
+#include <stdexcept>
+
 namespace wmbp::fem {
 namespace {
 
@@ -79,6 +81,15 @@ auto Lagrange<dim, degree>::nodes() -> std::array<Point<dim>, n_basis> {
   return node;
 }
 
+template <int dim>
+Eigen::VectorXd lagrange_values(int degree, const Point<dim>& xi) {
+  if (degree == 1) return Lagrange<dim, 1>::values(xi);
+  if (degree == 2) return Lagrange<dim, 2>::values(xi);
+  throw std::invalid_argument("Lagrange elements of degree 1 and 2");
+}
+
+template Eigen::VectorXd lagrange_values<2>(int, const Point<2>&);
+template Eigen::VectorXd lagrange_values<3>(int, const Point<3>&);
 template class Lagrange<2, 1>;
 template class Lagrange<2, 2>;
 template class Lagrange<3, 1>;

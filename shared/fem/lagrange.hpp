@@ -33,6 +33,13 @@ class Lagrange {
   static std::array<Point<dim>, n_basis> nodes();
 };
 
+/// The basis values of the element of degree 1 or 2 chosen at run time (that of a dof map) at the
+/// reference point xi, in basis order.
+template <int dim>
+Eigen::VectorXd lagrange_values(int degree, const Point<dim>& xi);
+
+extern template Eigen::VectorXd lagrange_values<2>(int, const Point<2>&);
+extern template Eigen::VectorXd lagrange_values<3>(int, const Point<3>&);
 extern template class Lagrange<2, 1>;
 extern template class Lagrange<2, 2>;
 extern template class Lagrange<3, 1>;

@@ -150,6 +150,12 @@ double SurfaceDistance<dim>::value(const Point<dim>& x) const {
 }
 
 template <int dim>
+SurfacePoint<dim> SurfaceDistance<dim>::closest_point(const Point<dim>& x) const {
+  const auto hit = tree_->tree.closest_point_and_primitive(to_cgal(x));
+  return {tree_->facet_index(hit), from_cgal<dim>(hit.first)};
+}
+
+template <int dim>
 Vector<dim> SurfaceDistance<dim>::gradient(const Point<dim>& x) const {
   const auto hit = tree_->tree.closest_point_and_primitive(to_cgal(x));
   const Projection<dim> projection = tree_->project(surface_, x, hit);

@@ -21,6 +21,13 @@
 
 namespace wmbp::levelset {
 
+/// A point of a surface and the facet that holds it.
+template <int dim>
+struct SurfacePoint {
+  std::int32_t facet = -1;
+  Point<dim> point;  ///< [m]
+};
+
 template <int dim>
 class SurfaceDistance final : public LevelSet<dim> {
  public:
@@ -40,6 +47,8 @@ class SurfaceDistance final : public LevelSet<dim> {
   /// (x − c)/|x − c| times the sign, c the closest point; the unit pseudo-normal on the surface.
   Vector<dim> gradient(const Point<dim>& x) const override;
   DistanceQuality quality() const override { return DistanceQuality::exact; }
+  /// The closest point of the surface to x (where a fluid interface point meets the structure).
+  SurfacePoint<dim> closest_point(const Point<dim>& x) const;
 
  protected:
   /// Within the band the exact signed distance. Outside it ±band_m, with the sign of the full

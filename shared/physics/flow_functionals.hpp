@@ -15,7 +15,15 @@
 /// terms tested with w_h are the flux -int (sigma(u_h, p_h) n - gamma mu / h (u_h - g)) . e_k.
 /// The discrete equations tested with w_h then give this flux as minus the cell, CIP and
 /// ghost-penalty residual tested with w_h, the variational force of FreeFEM-style drag integrals
-/// (tests/benchmarks/dfg_2d1.edp) for a weakly imposed boundary.
+/// (tests/benchmarks/dfg_2d1.edp) for a weakly imposed boundary. The terms an unsteady step adds
+/// (the time derivative on the new domain, the convection around u*, the backflow term) are cell
+/// and tagged-boundary terms of the same residual, so on a body moving through the mesh the
+/// Nitsche flux is the reaction of the step as well, also on cut cells whose fluid part is tiny or
+/// was just uncovered (tests/physics/unsteady_flow_test.cpp; the two are 3e-15 apart on
+/// moving-cylinder-smoothness). Since the residual vanishes on every free test function, every
+/// discrete chi_h equal to 1 on those cells gives this same force: no discrete reaction differs
+/// from the Nitsche flux, and a force history that ripples where cells are covered and uncovered
+/// ripples in the solution itself.
 ///
 /// Forces are those the fluid exerts on the boundary, -int sigma n with n out of the fluid [N]
 /// (planar: [N/m] per unit depth; axisymmetric: of the full revolution).

@@ -3,28 +3,15 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 
 #include "core/errors.hpp"
+#include "core/scoped_timer.hpp"
 #include "fem/sparse_assembly.hpp"
 #include "physics/flow_functionals.hpp"
 
 namespace wmbp::physics {
 namespace {
-
-/// Adds the wall time from construction to the end of the scope to a total [s].
-class ScopedTimer {
- public:
-  explicit ScopedTimer(double& total) : total_(&total), start_(std::chrono::steady_clock::now()) {}
-  ~ScopedTimer() { *total_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
-  ScopedTimer(const ScopedTimer&) = delete;
-  ScopedTimer& operator=(const ScopedTimer&) = delete;
-
- private:
-  double* total_;
-  std::chrono::steady_clock::time_point start_;
-};
 
 template <int dim>
 const NitscheCondition<dim>* find_nitsche(const FlowBoundaryConditions<dim>& conditions, std::string_view boundary) {
@@ -132,10 +119,10 @@ Eigen::VectorXd CutUnsteadyFlowSolver<dim, Coords>::solve(LinearSystem system,
 }
 
 template <int dim, fem::CoordinateSystem Coords>
-const StepDiagnostics& CutUnsteadyFlowSolver<dim, Coords>::step(double time_step_s) {
+FlowProblem<dim> CutUnsteadyFlowSolver<dim, Coords>::begin_step(double time_step_s) {
   if (!(time_step_s > 0.0)) throw std::invalid_argument("unsteady flow: the time step must be positive");
   if (!assembler_) throw std::logic_error("unsteady flow: step() before initialise()");
-  const double volume_before = fluid_volume();
+  volume_before_step_ = fluid_volume();
   const double time_s = time_s_ + time_step_s;
   diagnostics_ = {};
   diagnostics_.time_s = time_s;
@@ -152,58 +139,73 @@ const StepDiagnostics& CutUnsteadyFlowSolver<dim, Coords>::step(double time_step
 
   const fem::BlockLayout& layout = space().layout();
   const Eigen::Index n_velocity = dim * layout.scalar_dofs;
-  const Eigen::VectorXd velocity = solution_.head(n_velocity);
+  current_velocity_ = solution_.head(n_velocity);
   const bool second_order = settings_.scheme == TimeScheme::bdf2 && older_velocity_.size() > 0;
   diagnostics_.scheme = second_order ? TimeScheme::bdf2 : TimeScheme::bdf1;
   history_ = Eigen::VectorXd::Zero(layout.n_dofs());
-  Eigen::VectorXd convective = Eigen::VectorXd::Zero(layout.n_dofs());
+  stabilisation_velocity_ = Eigen::VectorXd::Zero(layout.n_dofs());
   if (second_order) {
     time_derivative_coefficient_ = 1.5 / time_step_s;
-    history_.head(n_velocity) = (2.0 * velocity - 0.5 * older_velocity_) / time_step_s;
-    convective.head(n_velocity) = 2.0 * velocity - older_velocity_;
+    history_.head(n_velocity) = (2.0 * current_velocity_ - 0.5 * older_velocity_) / time_step_s;
+    stabilisation_velocity_.head(n_velocity) = 2.0 * current_velocity_ - older_velocity_;
   } else {
     time_derivative_coefficient_ = 1.0 / time_step_s;
-    history_.head(n_velocity) = velocity / time_step_s;
-    convective.head(n_velocity) = velocity;
+    history_.head(n_velocity) = current_velocity_ / time_step_s;
+    stabilisation_velocity_.head(n_velocity) = current_velocity_;
   }
-  stabilisation_velocity_ = convective;
+  return problem_at(time_s);
+}
 
-  const FlowProblem<dim> problem = problem_at(time_s);
+template <int dim, fem::CoordinateSystem Coords>
+LinearSystem CutUnsteadyFlowSolver<dim, Coords>::step_system(const FlowProblem<dim>& problem) const {
+  ScopedTimer timer(diagnostics_.timings.assembly);
+  return assemble_step(problem, stabilisation_velocity_, Linearisation::picard);
+}
+
+template <int dim, fem::CoordinateSystem Coords>
+const StepDiagnostics& CutUnsteadyFlowSolver<dim, Coords>::end_step(Eigen::VectorXd solution) {
+  older_velocity_ = std::move(current_velocity_);
+  solution_ = std::move(solution);
+  time_s_ = diagnostics_.time_s;
+  diagnostics_.n_dofs = space().layout().n_dofs();
+  diagnostics_.net_outflow = consistent_net_outflow();
+  diagnostics_.fluid_volume_change = fluid_volume() - volume_before_step_;
+  return diagnostics_;
+}
+
+template <int dim, fem::CoordinateSystem Coords>
+const StepDiagnostics& CutUnsteadyFlowSolver<dim, Coords>::step(double time_step_s) {
+  const FlowProblem<dim> problem = begin_step(time_step_s);
   const DirichletConstraints constraints = space().constraints(problem.boundary_conditions.velocity);
-  const auto solve_around = [&](const Eigen::VectorXd& around, Linearisation linearisation) {
-    LinearSystem system = [&] {
-      ScopedTimer timer(timings.assembly);
-      return assemble_step(problem, around, linearisation);
-    }();
+  StepTimings& timings = diagnostics_.timings;
+  const auto solve_system = [&](LinearSystem system) {
     ScopedTimer timer(timings.solve);
     return solve(std::move(system), constraints);
   };
-
-  Eigen::VectorXd next = solve_around(convective, Linearisation::picard);
+  Eigen::VectorXd next = solve_system(step_system(problem));
   if (problem.convection && settings_.convection == ConvectionStep::implicit) {
+    const Eigen::Index n_velocity = current_velocity_.size();
     const NonlinearSolverSettings& nonlinear = settings_.nonlinear;
     bool converged = false;
     double update = 0.0;
     for (int k = 1; k < nonlinear.max_iterations && !converged; ++k) {
-      Eigen::VectorXd iterate = solve_around(next, nonlinear.linearisation);
+      LinearSystem system = [&] {
+        ScopedTimer timer(timings.assembly);
+        return assemble_step(problem, next, nonlinear.linearisation);
+      }();
+      Eigen::VectorXd iterate = solve_system(std::move(system));
       update = (iterate.head(n_velocity) - next.head(n_velocity)).norm() / iterate.head(n_velocity).norm();
       next = std::move(iterate);
       diagnostics_.nonlinear_iterations = k + 1;
       converged = update <= nonlinear.tolerance;
     }
     if (!converged)
-      throw NumericalFailure(time_s, fmt::format("unsteady flow: the implicit step did not converge in {} iterations "
-                                                 "(last relative update {:.3e})",
-                                                 nonlinear.max_iterations, update));
+      throw NumericalFailure(diagnostics_.time_s,
+                             fmt::format("unsteady flow: the implicit step did not converge in {} iterations "
+                                         "(last relative update {:.3e})",
+                                         nonlinear.max_iterations, update));
   }
-
-  older_velocity_ = velocity;
-  solution_ = std::move(next);
-  time_s_ = time_s;
-  diagnostics_.n_dofs = layout.n_dofs();
-  diagnostics_.net_outflow = consistent_net_outflow();
-  diagnostics_.fluid_volume_change = fluid_volume() - volume_before;
-  return diagnostics_;
+  return end_step(std::move(next));
 }
 
 template <int dim, fem::CoordinateSystem Coords>

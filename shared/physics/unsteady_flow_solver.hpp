@@ -162,6 +162,19 @@ class CutUnsteadyFlowSolver {
   /// Throws NumericalFailure if an implicit step does not converge.
   const StepDiagnostics& step(double time_step_s);
 
+  /// The parts of a semi-implicit step() for a solver that solves the flow together with more
+  /// unknowns (the structure of a monolithic FSI step):
+  ///   const FlowProblem<2> problem = flow.begin_step(dt);   // moves, re-cuts, carries the history
+  ///   LinearSystem system = flow.step_system(problem);      // before strong conditions
+  ///   ... add the coupling, apply space().constraints(problem...), solve ...
+  ///   flow.end_step(flow_part_of_the_solution);
+  /// begin_step returns the problem at the new time level.
+  FlowProblem<dim> begin_step(double time_step_s);
+  /// The flow system of the step begun, around the extrapolated convection velocity.
+  LinearSystem step_system(const FlowProblem<dim>& problem) const;
+  /// Accepts the flow vector of the new time level on space()'s layout.
+  const StepDiagnostics& end_step(Eigen::VectorXd solution);
+
   double time() const { return time_s_; }
   const UnsteadyFlowProblem<dim>& problem() const { return problem_; }
   const TimeSteppingSettings& settings() const { return settings_; }
@@ -177,8 +190,9 @@ class CutUnsteadyFlowSolver {
   /// or ∫ g . n if the boundary carries a Nitsche condition (the consistent flux, see above).
   double flow_rate(std::string_view boundary) const;
   double mean_pressure(std::string_view boundary) const;
-  /// Force of the fluid on a named boundary at time() [N] (planar [N/m]): the Nitsche flux on a
-  /// Nitsche boundary, otherwise the reaction of the step's residual including the time derivative.
+  /// Force of the fluid on a named boundary at time() [N] (planar [N/m]): the reaction of the
+  /// step's residual including the time derivative, which on a Nitsche boundary is its Nitsche
+  /// flux (flow_functionals.hpp) and is computed as such, without assembling the step again.
   Vector<dim> boundary_force(std::string_view boundary) const;
   /// |Ω^f(time())| [m^3] (planar: [m^2]; axisymmetric: of the full revolution).
   double fluid_volume() const;
@@ -216,7 +230,11 @@ class CutUnsteadyFlowSolver {
   double time_derivative_coefficient_ = 0.0;
   Eigen::VectorXd history_;
   Eigen::VectorXd stabilisation_velocity_;
-  StepDiagnostics diagnostics_;
+  /// Of the step begun: u^n on the new dofs and |Ω^f(t^n)|.
+  Eigen::VectorXd current_velocity_;
+  double volume_before_step_ = 0.0;
+  /// mutable: the const step_system() adds its assembly time.
+  mutable StepDiagnostics diagnostics_;
 };
 
 #define WMBP_DECLARE(dim, Coords) extern template class CutUnsteadyFlowSolver<dim, Coords>;

@@ -2,6 +2,10 @@
 
 namespace wmbp::structure {
 
+Eigen::SparseMatrix<double> effective_matrix(const StructureMatrices& matrices, double inertia) {
+  return matrices.stiffness + inertia * matrices.mass;
+}
+
 MechanicalEnergy mechanical_energy(const StructureMatrices& matrices, const StructureState& state) {
   return {0.5 * state.velocity.dot(matrices.mass * state.velocity),
           0.5 * state.displacement.dot(matrices.stiffness * state.displacement)};
@@ -13,8 +17,6 @@ NewmarkScheme<dim>::NewmarkScheme(const StructureMatrices& matrices, const Diric
     : matrices_(&matrices),
       motion_(&motion),
       time_step_(time_step),
-      solver_(Eigen::SparseMatrix<double>(matrices.stiffness + matrices.mass / (beta * time_step * time_step)),
-              motion.dofs()),
       state_(std::move(initial)) {
   // M a^0 = -K d^0 on the free dofs; the constrained dofs follow their prescribed history.
   const ConstrainedSolver mass_solver(matrices.mass, motion.dofs());
@@ -23,18 +25,34 @@ NewmarkScheme<dim>::NewmarkScheme(const StructureMatrices& matrices, const Diric
 }
 
 template <int dim>
-void NewmarkScheme<dim>::step() {
+StepForm NewmarkScheme<dim>::step_form() const {
   const double dt = time_step_;
-  const double inertia_scale = 1.0 / (beta * dt * dt);
-  const Eigen::VectorXd predictor = inertia_scale * state_.displacement + state_.velocity / (beta * dt) +
-                                    (0.5 / beta - 1.0) * state_.acceleration;
-  const double next_time = state_.time + dt;
-  const Eigen::VectorXd displacement = solver_.solve(matrices_->mass * predictor, motion_->values(next_time));
-  const Eigen::VectorXd acceleration = inertia_scale * displacement - predictor;
-  state_.velocity += dt * ((1.0 - gamma) * state_.acceleration + gamma * acceleration);
+  StepForm form;
+  form.time = state_.time + dt;
+  form.inertia = 1.0 / (beta * dt * dt);
+  // a^{n+1} = inertia d^{n+1} - history, v^{n+1} = v^n + dt ((1 - gamma) a^n + gamma a^{n+1}).
+  form.history = form.inertia * state_.displacement + state_.velocity / (beta * dt) +
+                 (0.5 / beta - 1.0) * state_.acceleration;
+  form.velocity_coefficient = gamma * dt * form.inertia;
+  form.velocity_offset = gamma * dt * form.history - state_.velocity - dt * (1.0 - gamma) * state_.acceleration;
+  return form;
+}
+
+template <int dim>
+void NewmarkScheme<dim>::complete_step(const Eigen::VectorXd& displacement) {
+  const StepForm form = step_form();
+  const Eigen::VectorXd acceleration = form.inertia * displacement - form.history;
+  state_.velocity = form.velocity_coefficient * displacement - form.velocity_offset;
   state_.displacement = displacement;
   state_.acceleration = acceleration;
-  state_.time = next_time;
+  state_.time = form.time;
+}
+
+template <int dim>
+void NewmarkScheme<dim>::step() {
+  const StepForm form = step_form();
+  if (!solver_) solver_.emplace(effective_matrix(*matrices_, form.inertia), motion_->dofs());
+  complete_step(solver_->solve(matrices_->mass * form.history, motion_->values(form.time)));
 }
 
 template <int dim>
@@ -43,24 +61,39 @@ BackwardScheme<dim>::BackwardScheme(const StructureMatrices& matrices, const Dir
     : matrices_(&matrices),
       motion_(&motion),
       time_step_(time_step),
-      solver_(Eigen::SparseMatrix<double>(matrices.stiffness + matrices.mass / (time_step * time_step)), motion.dofs()),
       state_(std::move(initial)) {
   previous_displacement_ = state_.displacement - time_step * state_.velocity;
   state_.acceleration = Eigen::VectorXd::Zero(state_.displacement.size());
 }
 
 template <int dim>
-void BackwardScheme<dim>::step() {
+StepForm BackwardScheme<dim>::step_form() const {
   const double dt = time_step_;
-  const double next_time = state_.time + dt;
-  const Eigen::VectorXd history = (2.0 * state_.displacement - previous_displacement_) / (dt * dt);
-  const Eigen::VectorXd displacement = solver_.solve(matrices_->mass * history, motion_->values(next_time));
+  StepForm form;
+  form.time = state_.time + dt;
+  form.inertia = 1.0 / (dt * dt);
+  form.history = (2.0 * state_.displacement - previous_displacement_) / (dt * dt);
+  form.velocity_coefficient = 1.0 / dt;
+  form.velocity_offset = state_.displacement / dt;
+  return form;
+}
+
+template <int dim>
+void BackwardScheme<dim>::complete_step(const Eigen::VectorXd& displacement) {
+  const double dt = time_step_;
   const Eigen::VectorXd velocity = (displacement - state_.displacement) / dt;
   state_.acceleration = (velocity - state_.velocity) / dt;
   previous_displacement_ = state_.displacement;
   state_.displacement = displacement;
   state_.velocity = velocity;
-  state_.time = next_time;
+  state_.time += dt;
+}
+
+template <int dim>
+void BackwardScheme<dim>::step() {
+  const StepForm form = step_form();
+  if (!solver_) solver_.emplace(effective_matrix(*matrices_, form.inertia), motion_->dofs());
+  complete_step(solver_->solve(matrices_->mass * form.history, motion_->values(form.time)));
 }
 
 template class NewmarkScheme<2>;

@@ -1,7 +1,7 @@
 #pragma once
 /// Time integration of the semi-discrete structure  M d'' + K d = 0  with prescribed motion on the
-/// constrained dofs (thesis Eq. 3.2c, 3.29). Each scheme factorises its effective matrix once, so a
-/// time step is one back substitution.
+/// constrained dofs (thesis Eq. 3.2c, 3.29). Each scheme factorises its effective matrix once, at
+/// the first step(), so a time step is one back substitution.
 ///
 /// NewmarkScheme, average acceleration (beta = 1/4, gamma = 1/2):
 ///   (M / (beta dt^2) + K) d^{n+1} = M (d^n / (beta dt^2) + v^n / (beta dt) + (1/(2 beta) - 1) a^n),
@@ -14,10 +14,16 @@
 ///   (M / dt^2 + K) d^{n+1} = M (2 d^n - d^{n-1}) / dt^2,   v^{n+1} = (d^{n+1} - d^n) / dt;
 /// first order and dissipative: E^{n+1} - E^n = -|v^{n+1} - v^n|_M^2 / 2 - |d^{n+1} - d^n|_K^2 / 2
 /// with E^n = |v^n|_M^2 / 2 + |d^n|_K^2 / 2. The start uses d^{-1} = d^0 - dt v^0.
+///
+/// Both schemes write their step as a StepForm, linear in the new displacement, so that a solver
+/// that couples the structure to more unknowns or loads (the fluid of a monolithic FSI step, the
+/// contact penalty) assembles the same step: it solves its own system with the block
+/// inertia M + K and the load M history, then hands d^{n+1} back to complete_step().
 #include "structure/constrained_solver.hpp"
 #include "structure/dirichlet_motion.hpp"
 #include "structure/structure_matrices.hpp"
 
+#include <optional>
 
 namespace wmbp::structure {
 
@@ -36,6 +42,21 @@ struct MechanicalEnergy {
 
 MechanicalEnergy mechanical_energy(const StructureMatrices& matrices, const StructureState& state);
 
+/// The matrix inertia M + K of a StepForm.
+Eigen::SparseMatrix<double> effective_matrix(const StructureMatrices& matrices, double inertia);
+
+/// One step of a scheme as a linear system in the new displacement d^{n+1}:
+///   (inertia M + K) d^{n+1} = M history (+ the loads of the coupled solver),
+///   d'^{n+1} = velocity_coefficient d^{n+1} - velocity_offset,
+/// the second line being how the coupled solver sees the structure velocity (thesis Eq. 3.36).
+struct StepForm {
+  double time = 0.0;                 ///< t^{n+1} [s]
+  double inertia = 0.0;              ///< [1/s^2]
+  Eigen::VectorXd history;           ///< [m/s^2]
+  double velocity_coefficient = 0.0; ///< [1/s]
+  Eigen::VectorXd velocity_offset;   ///< [m/s]
+};
+
 template <int dim>
 class NewmarkScheme {
  public:
@@ -48,8 +69,12 @@ class NewmarkScheme {
   NewmarkScheme(const StructureMatrices& matrices, const DirichletMotion<dim>& motion, double time_step,
                 StructureState initial);
 
-  /// Advances by one time step.
+  /// Advances by one time step (no load).
   void step();
+  /// The next step as a linear system, for a solver that adds loads or couples more unknowns.
+  StepForm step_form() const;
+  /// Completes the step of step_form() with its solution d^{n+1}.
+  void complete_step(const Eigen::VectorXd& displacement);
   const StructureState& state() const { return state_; }
   double time_step() const { return time_step_; }
 
@@ -57,7 +82,7 @@ class NewmarkScheme {
   const StructureMatrices* matrices_;
   const DirichletMotion<dim>* motion_;
   double time_step_;
-  ConstrainedSolver solver_;
+  std::optional<ConstrainedSolver> solver_;  ///< of inertia M + K, made by the first step()
   StructureState state_;
 };
 
@@ -69,7 +94,12 @@ class BackwardScheme {
   BackwardScheme(const StructureMatrices& matrices, const DirichletMotion<dim>& motion, double time_step,
                  StructureState initial);
 
+  /// Advances by one time step (no load).
   void step();
+  /// The next step as a linear system, for a solver that adds loads or couples more unknowns.
+  StepForm step_form() const;
+  /// Completes the step of step_form() with its solution d^{n+1}.
+  void complete_step(const Eigen::VectorXd& displacement);
   const StructureState& state() const { return state_; }
   double time_step() const { return time_step_; }
 
@@ -77,7 +107,7 @@ class BackwardScheme {
   const StructureMatrices* matrices_;
   const DirichletMotion<dim>* motion_;
   double time_step_;
-  ConstrainedSolver solver_;
+  std::optional<ConstrainedSolver> solver_;  ///< of inertia M + K, made by the first step()
   StructureState state_;
   Eigen::VectorXd previous_displacement_;
 };

@@ -23,13 +23,14 @@ target_link_libraries(wmbp_verification_core PUBLIC wmbp_signal_analysis)
 # The unsteady cases of issue 4: DFG 2D-2 and the smoothness of a moving cylinder's drag.
 target_sources(wmbp_verification_core PRIVATE dfg_2d2_case.cpp moving_cylinder_case.cpp)
 
-# The structure cases of issue 5 (cantilever modes, annular plate modes, Newmark energy), in a
+# The structure cases of issue 5 (cantilever modes, annular plate modes, Newmark energy, contact), in a
 # library of their own so that the structure tests do not need the cut-FEM stack.
 add_library(wmbp_verification_structure
   cantilever_modes_case.cpp
   annular_plate_reference.cpp
   annular_plate_case.cpp
-  energy_newmark_case.cpp)
+  energy_newmark_case.cpp
+  contact_wall_case.cpp)
 target_link_libraries(wmbp_verification_structure PUBLIC wmbp_structure wmbp_verify PRIVATE fmt::fmt)
 target_link_libraries(wmbp_verification_core PUBLIC wmbp_verification_structure)
 
@@ -37,3 +38,7 @@ target_link_libraries(wmbp_verification_core PUBLIC wmbp_verification_structure)
 # Womersley flow, the piston's volume balance, manufactured solutions around moving bodies.
 target_sources(wmbp_verification_core PRIVATE womersley_reference.cpp womersley_axisym_case.cpp piston_axisym_case.cpp
                                               mms_moving_cases.cpp)
+
+# The FSI cases of issue 5 on the monolithic step (fsi/monolithic_fsi_solver.hpp).
+target_sources(wmbp_verification_core PRIVATE turek_hron_fsi1_case.cpp thin_membrane_leak_case.cpp)
+target_link_libraries(wmbp_verification_core PUBLIC wmbp_fsi)

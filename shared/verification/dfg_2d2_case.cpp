@@ -136,8 +136,9 @@ verify::Report dfg_2d2(Effort effort) {
     report.quantities.push_back({"St" + at, checked.strouhal, Dfg2d2Reference::strouhal,
                                  Dfg2d2Reference::strouhal_half_width, verify::Criterion::absolute, "",
                                  "benchmarks.yaml dfg_2d2.strouhal [0.295, 0.305]"});
-    // level 1 (h = D / 16 at the cylinder) overestimates c_D max by about 3 %, as level 1 of
-    // dfg-2d1 overestimates c_D; the 1996 interval needs a finer mesh than the full run affords
+    // level 1 (h = D / 16 at the cylinder) at dt = 0.01 s overestimates c_D max by 3 %, two thirds
+    // of it from the mesh, a third from the step (dfg_2d2_case.hpp); the 1996 interval needs a finer
+    // mesh and step than the full run affords
     report.quantities.push_back({"c_D max" + at, checked.drag_max, Dfg2d2Reference::drag_max_featflow, 0.035,
                                  verify::Criterion::relative, "",
                                  "benchmarks.yaml dfg_2d2.c_D_max FeatFlow 3.22739, 3.5 % (1996 bounds [3.22, 3.24])"});

@@ -66,11 +66,20 @@ Dfg2d2Result solve_dfg_2d2(const Dfg2d2Settings& settings);
 std::string dfg_2d2_row(const Dfg2d2Result& result);
 
 /// dfg-2d2: full, level 1 (7564 cells) at Δt = 0.01 s up to t = 8 s, St and c_L max checked against
-/// the 1996 bounds, c_D max within 3.5 % of FeatFlow's value (level 1 gives +2.9 %, outside
+/// the 1996 bounds, c_D max within 3.5 % of FeatFlow's value (level 1 gives +3.0 %, outside
 /// [3.22, 3.24]), and successive c_L maxima within 1e-3 of the amplitude (a periodic state);
 /// quick, level 0 (1932 cells) at Δt = 0.02 s up to t = 4 s: the street has started (c_L max
 /// within 50 % of 1) at a Strouhal number within 15 % of 0.3. Wall times on the 2-core machine: full
 /// 6.6 min, quick 13 s.
+/// Where the full run's errors come from (the force functional is not one of them, the Nitsche flux
+/// being the reaction of the step to round-off, flow_functionals.hpp):
+///   h = D/16, Δt = 0.01 s:  St 0.2981, c_D max 3.3238 (+3.0 %), c_L max 0.9901;
+///   h = D/16, Δt = 0.005 s: St 0.2958, c_D max 3.2936 (+2.1 %), c_L max 0.9225;
+///   h = D/24, Δt = 0.01 s:  St 0.3036, c_D max 3.2542 (+0.8 %), c_L max 1.0199 (up to t = 7 s).
+/// About two thirds of the excess c_D max is the mesh (the steady 2D-1 flow on the same meshes
+/// gives c_D +0.98 % at h = D/16, +0.19 % at D/24, +0.06 % at D/32), a third the time step (Courant
+/// number 2.4 at the cylinder); the two move c_L max in opposite directions, which is why the full
+/// run's c_L max lies in its bounds.
 verify::Report dfg_2d2(Effort effort = Effort::full);
 
 }  // namespace wmbp::verification

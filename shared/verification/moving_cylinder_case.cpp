@@ -160,12 +160,12 @@ verify::Report moving_cylinder_smoothness(Effort effort) {
   report.notes.push_back(fmt::format("high-frequency content moving / at rest: {:.3g}", ratio));
 
   const std::string at = fmt::format(" (level {})", level);
-  // the transfer leaves a step-to-step ripple of about 0.8 % of the drag on both levels (the
+  // the moving cut leaves a step-to-step ripple of about 0.9 % of the drag on both levels (the
   // fixed cut has none); a transfer that lost the history of uncovered dofs would spike by tens of %
-  report.quantities.push_back({"drag HF content / mean drag, moving" + at, moving.high_frequency.fraction, 1.5e-2,
+  report.quantities.push_back({"drag HF content / mean drag, moving" + at, moving.high_frequency.fraction, 1e-2,
                                0.0, verify::Criterion::upper_bound, "",
-                               "no spikes: the ripple stays below 1.5 % of the mean drag"});
-  report.quantities.push_back({"drag HF content / mean drag, at rest" + at, rest.high_frequency.fraction, 1e-4, 0.0,
+                               "no spikes: the ripple stays below 1 % of the mean drag"});
+  report.quantities.push_back({"drag HF content / mean drag, at rest" + at, rest.high_frequency.fraction, 1e-5, 0.0,
                                verify::Criterion::upper_bound, "", "a fixed cut: a smooth history"});
   report.quantities.push_back({"mean drag moving vs at rest" + at, moving.high_frequency.mean, rest.high_frequency.mean,
                                0.02, verify::Criterion::relative, "N/m",

@@ -20,7 +20,9 @@
 ///           move at -V(t) (strong), the left end is do-nothing (backflow-stabilised), and the
 ///           frame's acceleration enters as the body force -rho V'(t) e_x.
 /// BDF2 with semi-implicit convection, Δt such that the cylinder moves h/2 per step at speed U.
-/// The drag is -F_x (Nitsche flux, flow_functionals.hpp) in both. Over the window t in
+/// The drag is -F_x (Nitsche flux, flow_functionals.hpp) in both, which is also the reaction of the
+/// step's residual on the interface cells (time derivative and convection included; the two agree
+/// to 3e-15 in every step of the moving run). Over the window t in
 /// [0.5 s, end] (after the start-up) the high-frequency content (signal_analysis.hpp) is the RMS of
 /// the drag's Fourier components above f_c = 2 U / D = 20 Hz (the drag changes on the time D / U it
 /// takes to move one diameter; the interface crosses vertices at U / h = 50 2^level Hz) relative to
@@ -67,11 +69,14 @@ inline constexpr double moving_cylinder_cutoff_hz = 20.0;
 MovingCylinderResult solve_moving_cylinder(const MovingCylinderSettings& settings);
 
 /// moving-cylinder-smoothness: both frames up to t = 0.9 s on level 1 (full) or level 0 (quick);
-/// the high-frequency fraction must stay below 1.5 % of the mean drag for the moving run and 1e-4
+/// the high-frequency fraction must stay below 1 % of the mean drag for the moving run and 1e-5
 /// for the run at rest, and the mean drags must agree within 2 %. Measured (moving / at rest):
 /// level 0 8.8e-3 / 1.2e-6, mean drags 0.2223 / 0.2240 N/m, 23 s for both runs; level 1 8.3e-3 /
 /// 8.7e-7, 0.1921 / 0.1924 N/m, 5.4 min (wall times on the 2-core machine). The ripple of the
-/// moving run does not shrink with h at a fixed h/2 per step.
+/// moving run does not shrink with h at a fixed h/2 per step. Since the force is the reaction of
+/// the step, the ripple is in the discrete solution on the moving cut, not in the functional; on
+/// level 0 it grows as the step shrinks and levels off: 4.1e-3, 8.8e-3, 1.27e-2, 1.42e-2 at h,
+/// h/2, h/4, h/8 per step (not an instability in 1/Δt).
 verify::Report moving_cylinder_smoothness(Effort effort = Effort::full);
 
 }  // namespace wmbp::verification

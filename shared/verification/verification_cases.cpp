@@ -2,18 +2,21 @@
 
 #include "verification/annular_plate_case.hpp"
 #include "verification/cantilever_modes_case.hpp"
+#include "verification/contact_wall_case.hpp"
 #include "verification/cut_robustness_case.hpp"
+#include "verification/dfg_2d2_case.hpp"
 #include "verification/dfg_embedded_case.hpp"
 #include "verification/energy_newmark_case.hpp"
-#include "verification/poiseuille_axisym_case.hpp"
-#include "verification/stokes_sphere_case.hpp"
-#include "verification/thin_wall_leak_case.hpp"
-#include "verification/poisson_unfitted_cases.hpp"
-#include "verification/womersley_axisym_case.hpp"
-#include "verification/piston_axisym_case.hpp"
 #include "verification/mms_moving_cases.hpp"
-#include "verification/dfg_2d2_case.hpp"
 #include "verification/moving_cylinder_case.hpp"
+#include "verification/piston_axisym_case.hpp"
+#include "verification/poiseuille_axisym_case.hpp"
+#include "verification/poisson_unfitted_cases.hpp"
+#include "verification/stokes_sphere_case.hpp"
+#include "verification/thin_membrane_leak_case.hpp"
+#include "verification/thin_wall_leak_case.hpp"
+#include "verification/turek_hron_fsi1_case.hpp"
+#include "verification/womersley_axisym_case.hpp"
 
 namespace wmbp::verification {
 
@@ -62,6 +65,15 @@ void register_verification_cases(verify::Registry& registry) {
   registry.add({"energy-newmark",
                 "structure: Newmark conserves energy to 1e-8 over 1000 steps, the backward scheme dissipates",
                 [] { return energy_newmark(); }});
+  registry.add({"contact-wall",
+                "structure: penalty contact keeps a driven plate off a conic flange; without it the run stops (crossing)",
+                [] { return contact_wall(); }});
+  registry.add({"turek-hron-fsi1",
+                "FSI: Turek-Hron FSI1, beam and cylinder embedded, monolithic Nitsche coupling, tip displacement, drag, lift",
+                [] { return turek_hron_fsi1(); }});
+  registry.add({"thin-membrane-leak",
+                "FSI: a membrane thinner than the cells oscillating between two ports, no flux through it, volume balance",
+                [] { return thin_membrane_leak(); }});
 }
 
 }  // namespace wmbp::verification

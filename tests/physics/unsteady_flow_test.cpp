@@ -6,18 +6,25 @@
 //     axisymmetry and 3D, while the body is re-cut every step and dofs appear and disappear;
 //   - the mass balance of each step closes to round-off (discrete continuity with q_h = 1), and the
 //     force on the body is the exact rho U1 |body| (the Nitsche flux of the linear pressure);
+//   - the force on a body moving through the mesh (the Nitsche flux, flow_functionals.hpp) is the
+//     reaction of the step: minus the residual of the system the step solved, without the Nitsche
+//     terms and with its time derivative, convection and backflow term, tested with e_k on the
+//     dofs of the interface cells, at every step while cells are covered and uncovered;
 //   - the directional do-nothing backflow term enters a pressure boundary with the sign and size of
 //     -beta rho/2 (u . n)_- u: uniform inflow through it with the traction that balances the term
 //     is reproduced exactly (and the exactness test above has it on an outflow, where it vanishes).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <memory>
 #include <numbers>
 #include <type_traits>
+#include <vector>
 
 #include "levelset/motion_laws.hpp"
 #include "levelset/shapes.hpp"
 #include "mesh/structured_mesh.hpp"
+#include "physics/flow_functionals.hpp"
 #include "physics/unsteady_flow_solver.hpp"
 
 namespace wmbp::physics {
@@ -166,6 +173,51 @@ TYPED_TEST(UnsteadyFlowExactness, LinearInTimeUniformFlowAroundABodyMovingWithIt
       EXPECT_LE(solver.last_step().nonlinear_iterations, 3);
     }
   }
+}
+
+TEST(UnsteadyFlowForce, NitscheFluxIsTheReactionOfTheStepOnTheInterfaceCells) {
+  // a disc carried at 1 m/s through fluid at rest in a closed channel with one do-nothing end,
+  // 0.4 h per step (Re = 20): cells are covered and uncovered every few steps
+  const auto background = mesh::structured_simplex_mesh<2>({0.0, 0.0}, {1.0, 0.5}, {24, 12});
+  const FluidProperties slow{.density = 1.0, .viscosity = 5e-3};
+  const double h = 1.0 / 24.0, dt = 0.4 * h;
+  auto disc = std::make_shared<levelset::MovingBody<2>>(
+      std::make_shared<levelset::Ball<2>>(Point<2>(0.3, 0.26), 0.05),
+      levelset::translation_motion<2>([](double t) { return Vector<2>(t, 0.0); },
+                                      [](double) { return Vector<2>(1.0, 0.0); }));
+  UnsteadyFlowProblem<2> problem{.parameters = {.fluid = slow}};
+  problem.boundary_conditions = [&](double) {
+    FlowBoundaryConditions<2> conditions;
+    conditions.velocity = {no_slip<2>("bottom"), no_slip<2>("top"), no_slip<2>("right")};
+    conditions.nitsche = {moving_wall<2>(*disc)};
+    return conditions;
+  };
+  problem.backflow_stabilised = {"left"};
+  CutUnsteadyFlowSolver<2, fem::Cartesian<2>> solver(background, {disc, [&](double t) { disc->set_time(t); }},
+                                                     problem);
+  solver.initialise(0.0);
+  Index covered_or_uncovered = 0;
+  for (int k = 0; k < 12; ++k) {
+    const StepDiagnostics& step = solver.step(dt);
+    covered_or_uncovered += step.transfer.dropped + step.transfer.extended + step.transfer.extrapolated;
+    // the system of the step, before strong conditions, without the interface's Nitsche terms
+    FlowProblem<2> volume_terms{.parameters = problem.parameters, .convection = problem.convection};
+    volume_terms.boundary_conditions = problem.boundary_conditions(solver.time());
+    volume_terms.boundary_conditions.nitsche.clear();
+    const LinearSystem system = solver.step_system(volume_terms);
+    const Eigen::VectorXd residual = system.matrix * solver.solution() - system.rhs;
+    std::vector<Index> interface_cell_dofs;
+    solver.space().for_each_boundary_piece(embedded_interface, [&](const auto&, const auto&, const auto& rows) {
+      for (int i = 0; i <= 2; ++i) interface_cell_dofs.push_back(rows[CellUnknowns<2>::index(0, i)]);
+    });
+    std::ranges::sort(interface_cell_dofs);
+    interface_cell_dofs.erase(std::unique(interface_cell_dofs.begin(), interface_cell_dofs.end()),
+                              interface_cell_dofs.end());
+    const Vector<2> reaction = reaction_force<2>(residual, solver.space().layout(), interface_cell_dofs);
+    const Vector<2> nitsche = solver.boundary_force(embedded_interface);
+    EXPECT_LT((reaction - nitsche).norm(), 1e-10 * nitsche.norm()) << "step " << k;
+  }
+  EXPECT_GT(covered_or_uncovered, 0) << "no cell was covered or uncovered";
 }
 
 TEST(BackflowStabilisation, UniformInflowWithTheBalancingTractionIsExact) {

@@ -2,6 +2,7 @@
 #include "case_support.hpp"
 #include "verification/annular_plate_case.hpp"
 #include "verification/cantilever_modes_case.hpp"
+#include "verification/contact_wall_case.hpp"
 #include "verification/energy_newmark_case.hpp"
 
 namespace wmbp::structure::testing {
@@ -16,6 +17,10 @@ TEST(AnnularPlateAxisymFull, TwoModesWithinTwoPercentOfKirchhoff) {
 }
 
 TEST(EnergyNewmarkFull, NewmarkConservesBackwardDissipates) { expect_passed(verification::energy_newmark(Effort::full)); }
+
+TEST(ContactWallFull, PlateStaysOffTheFlangeWithContactAndCrossesWithout) {
+  expect_passed(verification::contact_wall(Effort::full));
+}
 
 }  // namespace
 }  // namespace wmbp::structure::testing

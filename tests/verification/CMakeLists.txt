@@ -23,3 +23,7 @@ wmbp_add_test(verification_dfg_2d2_full_test SOURCES dfg_2d2_case_full_test.cpp 
 wmbp_add_test(verification_moving_cylinder_test SOURCES moving_cylinder_case_test.cpp LIBS wmbp_verification_core)
 wmbp_add_test(verification_moving_cylinder_full_test SOURCES moving_cylinder_case_full_test.cpp
               LIBS wmbp_verification_core LABELS verification)
+# The FSI cases of issue 5 (turek-hron-fsi1, thin-membrane-leak): quick in CI, full labelled `verification`.
+wmbp_add_test(verification_fsi_cases_test SOURCES fsi_cases_test.cpp LIBS wmbp_verification_core)
+wmbp_add_test(verification_fsi_cases_full_test SOURCES fsi_cases_full_test.cpp LIBS wmbp_verification_core
+              LABELS verification)

@@ -1,0 +1,226 @@
+#include "fsi/monolithic_fsi_solver.hpp"
+
+#include "core/errors.hpp"
+#include "core/scoped_timer.hpp"
+#include "fem/sparse_assembly.hpp"
+#include "levelset/booleans.hpp"
+
+#include <unsupported/Eigen/IterativeSolvers>
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <limits>
+
+namespace wmbp::fsi {
+namespace {
+
+/// The joint level set of the structure and the rigid bodies.
+template <int dim>
+std::shared_ptr<const levelset::LevelSet<dim>> scene_level_set(const StructureSurface<dim>& surface,
+                                                               const FsiProblem<dim>& problem) {
+  if (problem.rigid_bodies.empty()) return surface.level_set();
+  std::vector<levelset::LevelSetPtr<dim>> bodies = {surface.level_set()};
+  for (const auto& body : problem.rigid_bodies) bodies.push_back(body);
+  return std::make_shared<levelset::Union<dim>>(std::move(bodies));
+}
+
+/// Appends the triplets of a sparse matrix shifted by `offset` along both indices.
+void append_entries(const Eigen::SparseMatrix<double>& matrix, Index offset, std::vector<Eigen::Triplet<double>>& entries) {
+  for (Index column = 0; column < matrix.outerSize(); ++column)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(matrix, column); it; ++it)
+      entries.emplace_back(offset + it.row(), offset + it.col(), it.value());
+}
+
+}  // namespace
+
+template <int dim, fem::CoordinateSystem Coords>
+MonolithicFsiSolver<dim, Coords>::MonolithicFsiSolver(const mesh::SimplexMesh<dim>& background,
+                                                      const Structure& structure, FsiProblem<dim> problem,
+                                                      FsiSettings settings, const Contact* contact)
+    : structure_(&structure),
+      contact_(contact),
+      problem_(std::move(problem)),
+      settings_(settings),
+      surface_(structure.dofs()),
+      trace_(surface_, structure.dofs()) {
+  if (!(settings_.time_step_s > 0.0)) throw std::invalid_argument("FSI: the time step must be positive");
+  physics::UnsteadyFlowProblem<dim> flow = problem_.flow;
+  flow.boundary_conditions = [this](double time_s) { return boundary_conditions(time_s); };
+  physics::MovingBodies<dim> bodies{scene_level_set(surface_, problem_), [this](double time_s) {
+                                      for (const auto& body : problem_.rigid_bodies) body->set_time(time_s);
+                                    }};
+  flow_ = std::make_unique<physics::CutUnsteadyFlowSolver<dim, Coords>>(
+      background, std::move(bodies), std::move(flow), physics::TimeSteppingSettings{.scheme = settings_.fluid_scheme});
+}
+
+template <int dim, fem::CoordinateSystem Coords>
+MonolithicFsiSolver<dim, Coords>::~MonolithicFsiSolver() = default;
+
+template <int dim, fem::CoordinateSystem Coords>
+void MonolithicFsiSolver<dim, Coords>::initialise(double time0_s) {
+  const structure::StructureState rest = structure_->at_rest(time0_s);
+  const auto& matrices = structure_->matrices();
+  const auto& motion = structure_->motion();
+  if (settings_.structure_scheme == StructureScheme::backward)
+    scheme_.emplace(std::in_place_type<structure::BackwardScheme<dim>>, matrices, motion, settings_.time_step_s, rest);
+  else
+    scheme_.emplace(std::in_place_type<structure::NewmarkScheme<dim>>, matrices, motion, settings_.time_step_s, rest);
+  interface_velocity_ = rest.velocity;
+  surface_.deform(rest.displacement);
+  flow_->initialise(time0_s);
+  diagnostics_ = {};
+}
+
+template <int dim, fem::CoordinateSystem Coords>
+const structure::StructureState& MonolithicFsiSolver<dim, Coords>::structure_state() const {
+  return std::visit([](const auto& scheme) -> const structure::StructureState& { return scheme.state(); }, *scheme_);
+}
+
+template <int dim, fem::CoordinateSystem Coords>
+bool MonolithicFsiSolver<dim, Coords>::on_structure(const Point<dim>& x) const {
+  const double structure_distance = std::abs(surface_.level_set()->value(x));
+  for (const auto& body : problem_.rigid_bodies)
+    if (std::abs(body->value(x)) < structure_distance) return false;
+  return true;
+}
+
+template <int dim, fem::CoordinateSystem Coords>
+Vector<dim> MonolithicFsiSolver<dim, Coords>::interface_data(const Point<dim>& x) const {
+  if (on_structure(x)) return trace_.value(interface_velocity_, x);
+  const levelset::MovingBody<dim>* closest = nullptr;
+  double distance = std::numeric_limits<double>::infinity();
+  for (const auto& body : problem_.rigid_bodies)
+    if (const double d = std::abs(body->value(x)); d < distance) {
+      distance = d;
+      closest = body.get();
+    }
+  return closest->velocity(x);
+}
+
+template <int dim, fem::CoordinateSystem Coords>
+structure::ContactReport<dim> MonolithicFsiSolver<dim, Coords>::contact_report() const {
+  if (!contact_) throw std::logic_error("FSI: no contact model");
+  return contact_->report(structure_state().displacement);
+}
+
+template <int dim, fem::CoordinateSystem Coords>
+Vector<dim> MonolithicFsiSolver<dim, Coords>::structure_velocity(const Point<dim>& x) const {
+  return trace_.value(structure_state().velocity, x);
+}
+
+template <int dim, fem::CoordinateSystem Coords>
+physics::FlowBoundaryConditions<dim> MonolithicFsiSolver<dim, Coords>::boundary_conditions(double time_s) const {
+  physics::FlowBoundaryConditions<dim> conditions;
+  if (problem_.flow.boundary_conditions) conditions = problem_.flow.boundary_conditions(time_s);
+  conditions.nitsche.push_back(
+      {std::string(physics::embedded_interface), [this](const Point<dim>& x) { return interface_data(x); }});
+  return conditions;
+}
+
+template <int dim, fem::CoordinateSystem Coords>
+physics::LinearSystem MonolithicFsiSolver<dim, Coords>::monolithic_system(const structure::StepForm& form,
+                                                                          const physics::LinearSystem& flow) const {
+  const Index n_flow = flow.rhs.size();
+  const Index n = n_flow + structure_->n_dofs();
+  CouplingTerms terms{{}, Eigen::VectorXd::Zero(n)};
+  add_interface_coupling<dim, Coords>(flow_->space(), problem_.flow.parameters, trace_, form,
+                                      [this](const Point<dim>& x) { return on_structure(x); }, n_flow, terms);
+  append_entries(flow.matrix, 0, terms.entries);
+  const auto& matrices = structure_->matrices();
+  append_entries(structure::effective_matrix(matrices, form.inertia), n_flow, terms.entries);
+  physics::LinearSystem system{Eigen::SparseMatrix<double>(n, n), std::move(terms.rhs)};
+  system.rhs.head(n_flow) += flow.rhs;
+  system.rhs.tail(structure_->n_dofs()) += matrices.mass * form.history;
+  if (contact_) {
+    // The active contact boundary of d^n, explicit as the geometry (thesis §3.4.3).
+    const structure::ContactSystem contact = contact_->assemble(structure_state().displacement);
+    append_entries(contact.matrix, n_flow, terms.entries);
+    system.rhs.tail(structure_->n_dofs()) += contact.load;
+  }
+  system.matrix.setFromTriplets(terms.entries.begin(), terms.entries.end());
+  return system;
+}
+
+template <int dim, fem::CoordinateSystem Coords>
+physics::DirichletConstraints MonolithicFsiSolver<dim, Coords>::monolithic_constraints(
+    const physics::FlowProblem<dim>& problem, double time_s) const {
+  physics::DirichletConstraints constraints = flow_->space().constraints(problem.boundary_conditions.velocity);
+  const Index n_flow = flow_->space().layout().n_dofs();
+  const auto& motion = structure_->motion();
+  const std::vector<double> prescribed = motion.values(time_s);
+  for (std::size_t k = 0; k < prescribed.size(); ++k) {
+    constraints.dofs.push_back(n_flow + motion.dofs()[k]);
+    constraints.values.push_back(prescribed[k]);
+  }
+  return constraints;
+}
+
+template <int dim, fem::CoordinateSystem Coords>
+Eigen::VectorXd MonolithicFsiSolver<dim, Coords>::solve(const physics::LinearSystem& system, Index n_flow,
+                                                        double time_s) {
+  if (settings_.solver == MonolithicSolver::direct) {
+    direct_.factorize(system.matrix, time_s);
+    return direct_.solve(system.rhs);
+  }
+  const GmresSettings& gmres = settings_.gmres;
+  Eigen::GMRES<Eigen::SparseMatrix<double>, BlockGaussSeidelPreconditioner> iterative;
+  iterative.preconditioner().prepare(n_flow, time_s);
+  iterative.set_restart(gmres.restart);
+  iterative.setMaxIterations(gmres.max_iterations);
+  iterative.setTolerance(gmres.tolerance);
+  iterative.compute(system.matrix);
+  // The last level is the initial guess: the change over a step is small.
+  Eigen::VectorXd guess = Eigen::VectorXd::Zero(system.rhs.size());
+  guess.head(n_flow) = flow_->solution();
+  guess.tail(structure_->n_dofs()) = structure_state().displacement;
+  Eigen::VectorXd solution = iterative.solveWithGuess(system.rhs, guess);
+  diagnostics_.gmres_iterations = int(iterative.iterations());
+  diagnostics_.gmres_error = iterative.error();
+  if (iterative.info() != Eigen::Success)
+    throw NumericalFailure(time_s, fmt::format("FSI: GMRES did not converge in {} iterations (relative residual {:.2e})",
+                                               iterative.iterations(), iterative.error()));
+  return solution;
+}
+
+template <int dim, fem::CoordinateSystem Coords>
+const FsiStepDiagnostics& MonolithicFsiSolver<dim, Coords>::step() {
+  if (!scheme_) throw std::logic_error("FSI: step() before initialise()");
+  diagnostics_ = {};
+  FsiTimings& timings = diagnostics_.timings;
+  const structure::StepForm form = std::visit([](const auto& scheme) { return scheme.step_form(); }, *scheme_);
+  {
+    // Explicit geometric coupling: the fluid domain of the step is cut by the structure at d^n.
+    ScopedTimer timer(timings.geometry);
+    surface_.deform(structure_state().displacement);
+  }
+  interface_velocity_ = -form.velocity_offset;  // the fluid's Nitsche data is g0 while assembling
+  const physics::FlowProblem<dim> problem = flow_->begin_step(settings_.time_step_s);
+  const physics::LinearSystem flow_system = flow_->step_system(problem);
+  physics::LinearSystem system = [&] {
+    ScopedTimer timer(timings.coupling);
+    return monolithic_system(form, flow_system);
+  }();
+  const physics::DirichletConstraints constraints = monolithic_constraints(problem, form.time);
+  const Index n_flow = flow_system.rhs.size(), n_structure = structure_->n_dofs();
+  fem::apply_dirichlet(system.matrix, system.rhs, constraints.dofs, constraints.values);
+  const Eigen::VectorXd solution = [&] {
+    ScopedTimer timer(timings.solve);
+    return solve(system, n_flow, form.time);
+  }();
+  if (!solution.allFinite()) throw NumericalFailure(form.time, "FSI: the monolithic solution is not finite");
+
+  if (contact_) contact_->check_penetration(solution.tail(n_structure), form.time);
+  std::visit([&](auto& scheme) { scheme.complete_step(solution.tail(n_structure)); }, *scheme_);
+  interface_velocity_ = structure_state().velocity;
+  diagnostics_.flow = flow_->end_step(solution.head(n_flow));
+  diagnostics_.n_structure_dofs = n_structure;
+  diagnostics_.n_unknowns = n_flow + n_structure;
+  return diagnostics_;
+}
+
+#define WMBP_INSTANTIATE(dim, Coords) template class MonolithicFsiSolver<dim, Coords>;
+WMBP_FOR_EACH_FLOW_GEOMETRY(WMBP_INSTANTIATE)
+#undef WMBP_INSTANTIATE
+
+}  // namespace wmbp::fsi

@@ -1,0 +1,32 @@
+#pragma once
+/// Verification of the monolithic FSI step (issue 5, turek-hron-fsi1): the steady benchmark FSI1
+/// of Turek & Hron (2006), an elastic beam behind a fixed cylinder in a channel flow at Re = 20,
+/// 2D planar. The fluid lives on a gmsh background mesh that fits neither the cylinder nor the
+/// beam: both cut it, the cylinder as a fixed level set, the beam as the surface of its own P2
+/// Lagrangian mesh (plane strain, linear elasticity: the benchmark's St. Venant-Kirchhoff solid
+/// at a tip rotation of 2e-3). The thesis's scheme (BDF1 fluid, backward structure, explicit
+/// geometric coupling, Nitsche alpha = 1) marches to the steady state; the tip displacement of
+/// point A and the drag and lift on cylinder and beam are checked against the literature bounds
+/// of benchmarks.yaml (full: levels 0 and 1; quick: level 0 with the bounds widened by 10 %).
+#include "verification/effort.hpp"
+#include "verify/verification.hpp"
+
+namespace wmbp::verification {
+
+struct TurekHronResult {
+  int level;
+  int cells;            ///< of the background mesh
+  long unknowns;        ///< of the monolithic system
+  int steps;
+  double ux_a, uy_a;    ///< displacement of A = (0.6, 0.2) [m]
+  double drag, lift;    ///< on cylinder and beam [N/m]
+  double last_change;   ///< relative change of uy_A over the last step
+  double seconds;
+};
+
+/// The steady state on refinement level `level` (h = 0.01 / 2^level near the bodies).
+TurekHronResult solve_turek_hron_fsi1(int level);
+
+verify::Report turek_hron_fsi1(Effort effort = Effort::full);
+
+}  // namespace wmbp::verification

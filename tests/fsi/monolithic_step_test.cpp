@@ -1,0 +1,128 @@
+#include "fsi/monolithic_fsi_solver.hpp"
+
+#include "mesh/structured_mesh.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace wmbp::fsi {
+namespace {
+
+// An elastic block immersed in a fluid box whose four sides are held at the pressure p0: at the
+// steady state the fluid rests at p = p0 and the block is compressed by the hydrostatic load,
+// u = eps (X - c) with eps = -p0 (1 + nu)(1 - 2 nu) / E in plane strain and -p0 (1 - 2 nu) / E in
+// 3D, which the P2 structure represents exactly. The transient (the block shrinks, fluid flows in through the sides) checks
+// the mass balance of every monolithic step. The load acts on the interface of the deformed block
+// (the thesis's Σ_h(d^n)), linear elasticity on the block at rest: they differ by O(eps), the
+// geometric term that linear elasticity leaves out, which bounds the agreement (|eps| = 5.2e-3).
+constexpr double p0 = 1e4, young = 1e6, poisson = 0.3;
+constexpr double lower = 0.313, upper = 0.687;  // off the background grid
+
+template <int dim>
+constexpr double strain = dim == 2 ? -p0 * (1.0 + poisson) * (1.0 - 2.0 * poisson) / young
+                                   : -p0 * (1.0 - 2.0 * poisson) / young;
+
+struct Compression {
+  double worst_displacement_error = 0.0;  ///< at the block's boundary nodes, relative to |eps| L / 2
+  double worst_mass_residual = 0.0;       ///< |net outflow| relative to the largest side inflow
+  double pressure_error = 0.0;            ///< mean pressure on the left side, relative to p0
+  double volume_balance_error = 0.0;      ///< fluid volume gained vs block area lost, relative
+  double last_change = 0.0;               ///< relative change of the displacement in the last step
+  int gmres_iterations = 0;               ///< most in a step
+  Eigen::VectorXd displacement;
+};
+
+template <int dim>
+Compression compress_block(int cells, int block_cells, FsiSettings settings, int steps = 40) {
+  using Coords = fem::Cartesian<dim>;
+  std::array<int, dim> divisions, block_divisions;
+  divisions.fill(cells);
+  block_divisions.fill(block_cells);
+  const auto background = mesh::structured_simplex_mesh<dim>(Point<dim>::Zero(), Point<dim>::Ones(), divisions);
+  const auto block_mesh =
+      mesh::structured_simplex_mesh<dim>(Point<dim>::Constant(lower), Point<dim>::Constant(upper), block_divisions);
+  const auto material = structure::ElasticMaterial::from_young_poisson(young, poisson, 1000.0);
+  const structure::ElasticStructure<dim, Coords> block(block_mesh, material, {});
+  const std::vector<std::string> sides(mesh::box_side_names.begin(), mesh::box_side_names.begin() + 2 * dim);
+
+  FsiProblem<dim> problem;
+  problem.flow.parameters = {.fluid = {.density = 1000.0, .viscosity = 1.0}};
+  problem.flow.convection = false;
+  problem.flow.boundary_conditions = [&sides](double) {
+    physics::FlowBoundaryConditions<dim> conditions;
+    for (const std::string& side : sides) conditions.traction.push_back(physics::prescribed_pressure<dim>(side, p0));
+    return conditions;
+  };
+  settings.time_step_s = 0.05;
+  MonolithicFsiSolver<dim, Coords> solver(background, block, problem, settings);
+  solver.initialise(0.0);
+  const double initial_volume = solver.flow().fluid_volume();
+
+  Compression result;
+  double largest_inflow = 0.0;
+  Eigen::VectorXd previous = solver.structure_state().displacement;
+  for (int n = 0; n < steps; ++n) {
+    const FsiStepDiagnostics& step = solver.step();
+    result.gmres_iterations = std::max(result.gmres_iterations, step.gmres_iterations);
+    for (const std::string& side : sides)
+      largest_inflow = std::max(largest_inflow, std::abs(solver.flow().flow_rate(side)));
+    result.worst_mass_residual = std::max(result.worst_mass_residual, std::abs(step.flow.net_outflow));
+    const Eigen::VectorXd& d = solver.structure_state().displacement;
+    result.last_change = (d - previous).norm() / d.norm();
+    previous = d;
+  }
+  result.worst_mass_residual /= largest_inflow;
+
+  const auto& dofs = block.dofs();
+  const auto points = dofs.dof_coordinates();
+  const Eigen::VectorXd& d = solver.structure_state().displacement;
+  const double scale = std::abs(strain<dim>) * 0.5 * (upper - lower);
+  for (const mesh::Index dof : dofs.boundary_dofs()) {
+    const Vector<dim> exact = strain<dim> * (points[dof] - Point<dim>::Constant(0.5));
+    Vector<dim> computed;
+    for (int c = 0; c < dim; ++c) computed[c] = d[c * dofs.n_dofs() + dof];
+    result.worst_displacement_error = std::max(result.worst_displacement_error, (computed - exact).norm() / scale);
+  }
+  result.pressure_error = std::abs(solver.flow().mean_pressure("left") / p0 - 1.0);
+  // The last cut used d^(N-1), which the steady state makes d^N to last_change.
+  const double side = upper - lower;
+  const double area_lost = std::pow(side, dim) * (1.0 - std::pow(1.0 + strain<dim>, dim));
+  result.displacement = d;
+  result.volume_balance_error = std::abs((solver.flow().fluid_volume() - initial_volume) / area_lost - 1.0);
+  return result;
+}
+
+TEST(MonolithicFsiStep, ImmersedBlockReachesTheHydrostaticCompression) {
+  const Compression result = compress_block<2>(24, 6, {});
+  EXPECT_LT(result.last_change, 1e-6);
+  // measured 2.1 |eps| (the deformed load is |eps| smaller, more at the corners), on 24 and 48 cells
+  EXPECT_LT(result.worst_displacement_error, 2.5 * std::abs(strain<2>));
+  EXPECT_LT(result.pressure_error, 1e-7);
+  EXPECT_LT(result.volume_balance_error, 5e-3);
+}
+
+TEST(MonolithicFsiStep, EveryStepClosesTheMassBalance) {
+  const Compression result = compress_block<2>(16, 6, {.structure_scheme = StructureScheme::newmark});
+  // sum over the sides of int u.n plus the flux of the structure velocity through the interface
+  EXPECT_LT(result.worst_mass_residual, 1e-9);
+}
+
+TEST(MonolithicFsiStep, GmresWithBlockGaussSeidelReachesTheDirectSolutionIn3D) {
+  // The first steps of the 3D block, where the fluid's load on it is largest.
+  const Compression direct = compress_block<3>(8, 2, {}, 3);
+  const Compression gmres = compress_block<3>(8, 2, {.solver = MonolithicSolver::gmres_block_gauss_seidel}, 3);
+  // measured 1.5e-6: the coupled 3D system is ill-conditioned (stiff block, penalties), the direct
+  // solution itself closes the mass balance only to 7e-9
+  EXPECT_LT((gmres.displacement - direct.displacement).norm() / direct.displacement.norm(), 1e-5);
+  // The preconditioner leaves only the fluid's load on the block to GMRES.
+  EXPECT_GT(gmres.gmres_iterations, 0);
+  EXPECT_LE(gmres.gmres_iterations, 10);
+  EXPECT_LT(direct.worst_mass_residual, 3e-8);
+  EXPECT_LT(gmres.worst_mass_residual, 3e-8);
+}
+
+}  // namespace
+}  // namespace wmbp::fsi

@@ -1,0 +1,54 @@
+#include "fsi/structure_surface.hpp"
+
+#include "mesh/structured_mesh.hpp"
+#include "structure/structure_matrices.hpp"
+
+#include <gtest/gtest.h>
+
+namespace wmbp::fsi {
+namespace {
+
+// A rectangle [0, 2] x [0, 1]: 4 x 2 cells, P2 (nodes every 0.25 along x and 0.25 along y).
+mesh::SimplexMesh<2> rectangle() { return mesh::structured_simplex_mesh<2>({0.0, 0.0}, {2.0, 1.0}, {4, 2}); }
+
+TEST(StructureSurface, IsTheSignedDistanceToTheBoundaryAtRest) {
+  const auto mesh = rectangle();
+  const fem::DofMap<2> dofs(mesh, 2);
+  const StructureSurface<2> surface(dofs);
+  const auto& phi = *surface.level_set();
+  EXPECT_NEAR(phi.value({1.0, 0.5}), -0.5, 1e-14);   // centre: half the height inside
+  EXPECT_NEAR(phi.value({1.0, 1.3}), 0.3, 1e-14);    // above the top
+  EXPECT_NEAR(phi.value({2.4, 0.5}), 0.4, 1e-14);    // right of the right side
+  EXPECT_NEAR(phi.value({0.1, 0.5}), -0.1, 1e-14);
+}
+
+TEST(StructureSurface, FollowsADisplacementAndMapsBackToTheMaterialPoint) {
+  const auto mesh = rectangle();
+  const fem::DofMap<2> dofs(mesh, 2);
+  StructureSurface<2> surface(dofs);
+  // d = (0.1 x, 0.05 + 0.2 y): the rectangle becomes [0, 2.2] x [0.05, 1.25], linear, so exact in P2.
+  const auto points = dofs.dof_coordinates();
+  Eigen::VectorXd displacement(2 * dofs.n_dofs());
+  for (mesh::Index d = 0; d < dofs.n_dofs(); ++d) {
+    displacement[d] = 0.1 * points[d][0];
+    displacement[dofs.n_dofs() + d] = 0.05 + 0.2 * points[d][1];
+  }
+  surface.deform(displacement);
+  EXPECT_NEAR(surface.level_set()->value({1.1, 1.25 + 0.2}), 0.2, 1e-14);
+  EXPECT_NEAR(surface.level_set()->value({2.2 - 0.3, 0.6}), -0.3, 1e-14);
+  // A fluid point 0.01 above the deformed top at x = 1.1 belongs to the material point (1.0, 1.0).
+  const MaterialPoint<2> top = surface.material_point({1.1, 1.26});
+  EXPECT_NEAR(top.position[0], 1.0, 1e-13);
+  EXPECT_NEAR(top.position[1], 1.0, 1e-13);
+  EXPECT_NEAR(top.deformed[1], 1.25, 1e-13);
+  // ... and a point right of the deformed right side at y = 0.65 to (2.0, 0.5).
+  const MaterialPoint<2> side = surface.material_point({2.25, 0.65});
+  EXPECT_NEAR(side.position[0], 2.0, 1e-13);
+  EXPECT_NEAR(side.position[1], 0.5, 1e-13);
+  const auto corners = mesh.cell_points(side.cell);
+  const double right = std::max({corners[0][0], corners[1][0], corners[2][0]});
+  EXPECT_DOUBLE_EQ(right, 2.0);  // a cell at the right side owns it
+}
+
+}  // namespace
+}  // namespace wmbp::fsi

@@ -1,0 +1,15 @@
+// The full FSI cases of issue 5 (label verification): Turek-Hron FSI1 on three levels against the
+// literature bounds, and the thin membrane on two meshes over two periods.
+#include "verification/thin_membrane_leak_case.hpp"
+#include "verification/turek_hron_fsi1_case.hpp"
+#include "verification_test_support.hpp"
+
+namespace wmbp::verification::test {
+namespace {
+
+TEST(FsiCasesFull, TurekHronFsi1InsideTheLiteratureBounds) { expect_passed(turek_hron_fsi1(Effort::full)); }
+
+TEST(FsiCasesFull, NoFluidCrossesAThinMembrane) { expect_passed(thin_membrane_leak(Effort::full)); }
+
+}  // namespace
+}  // namespace wmbp::verification::test
