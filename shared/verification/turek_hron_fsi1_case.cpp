@@ -8,9 +8,12 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 namespace wmbp::verification {
 namespace {
@@ -93,33 +96,57 @@ TurekHronResult solve_turek_hron_fsi1(int level) {
       std::make_shared<levelset::Ball<2>>(centre, radius), levelset::translation_motion<2>(at_rest, at_rest)));
   // Steady target: large steps; BDF1 and the backward scheme damp the start-up transient.
   constexpr double time_step = 0.2;
+  constexpr int max_steps = 150;
+  constexpr double steady_window_s = 2.0, steady_tolerance = 2e-5;
   fsi::MonolithicFsiSolver<2, Planar> solver(background, beam, problem, {.time_step_s = time_step});
   solver.initialise(0.0);
 
   const mesh::Index a = dof_at_point_a(beam.dofs());
   const mesh::Index n_scalar = beam.dofs().n_dofs();
-  double uy_previous = 0.0, change = 1.0;
-  int steps = 0;
-  constexpr int max_steps = 150;
-  constexpr double steady_tolerance = 1e-6;
-  while (steps < max_steps && (solver.time() < 2.0 || change > steady_tolerance)) {
+  // The steady state of the explicit geometry need not be a fixed point: where the deformed beam
+  // passes a background vertex, the cut changes its topology and the forces jump (level 1: one vertex
+  // flips between uy_A = 7.61e-4 and 7.62e-4 and the lift jumps by 1.7 %), and the coupled steps then
+  // settle into a small limit cycle around the jump, the cut flipping between the two topologies
+  // (level 1: period 5 steps, uy_A within 0.3 %; dt = 0.1 s does not remove it) instead of
+  // converging. The state is steady when the mean of uy_A over the second half of a 2 s window
+  // differs from that over the first half (one period each) by less than the drift tolerance; the
+  // results are the window means, and the relative range of uy_A over the window is reported too.
+  constexpr int window = int(steady_window_s / time_step + 0.5);
+  std::vector<std::array<double, 4>> history;  // ux_A, uy_A, drag, lift of each step
+  double drift = 1.0;
+  const auto mean = [&](int first, int count, int k) {
+    double sum = 0.0;
+    for (int n = first; n < first + count; ++n) sum += history[n][k];
+    return sum / count;
+  };
+  while (int(history.size()) < max_steps && (solver.time() < 2.0 + steady_window_s || drift > steady_tolerance)) {
     solver.step();
-    ++steps;
-    const double uy = solver.structure_state().displacement[n_scalar + a];
-    change = std::abs(uy - uy_previous) / std::max(std::abs(uy), 1e-30);
-    uy_previous = uy;
+    const Eigen::VectorXd& d = solver.structure_state().displacement;
+    const Vector<2> force = solver.flow().boundary_force(physics::embedded_interface);
+    history.push_back({d[a], d[n_scalar + a], force[0], force[1]});
+    const int n = int(history.size());
+    if (n >= window) {
+      const double early = mean(n - window, window / 2, 1), late = mean(n - window / 2, window / 2, 1);
+      drift = std::abs(late - early) / std::max(std::abs(late), 1e-30);
+    }
   }
-  const Eigen::VectorXd& d = solver.structure_state().displacement;
-  const Vector<2> force = solver.flow().boundary_force(physics::embedded_interface);
+  const int n = int(history.size()), first = std::max(0, n - window), count = n - first;
+  double uy_min = history[first][1], uy_max = uy_min;
+  for (int k = first; k < n; ++k) {
+    uy_min = std::min(uy_min, history[k][1]);
+    uy_max = std::max(uy_max, history[k][1]);
+  }
+  const double uy_mean = mean(first, count, 1);
   return {level,
           int(background.n_cells()),
           long(solver.last_step().n_unknowns),
-          steps,
-          d[a],
-          d[n_scalar + a],
-          force[0],
-          force[1],
-          change,
+          n,
+          mean(first, count, 0),
+          uy_mean,
+          mean(first, count, 2),
+          mean(first, count, 3),
+          drift,
+          (uy_max - uy_min) / std::abs(uy_mean),
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()};
 }
 
@@ -130,16 +157,18 @@ verify::Report turek_hron_fsi1(Effort effort) {
                         {},
                         {}};
   report.notes.push_back("monolithic step: BDF1 fluid (P1-P1, CIP, ghost penalty), backward structure (P2, plane strain), "
-                         "Nitsche alpha = 1, explicit geometry; dt = 0.2 s to the steady state");
+                         "Nitsche alpha = 1, explicit geometry; dt = 0.2 s to the steady state (means over the last 2 s, "
+                         "drift of the half-window means of uy_A below 2e-5)");
   report.notes.push_back("  level    cells  unknowns  steps  ux_A [m]     uy_A [m]     drag [N/m]  lift [N/m]  "
-                         "last change  time [s]");
+                         "drift    range uy  time [s]");
   const int finest = effort == Effort::full ? 1 : 0;
   TurekHronResult result{};
   for (int level = 0; level <= finest; ++level) {
     result = solve_turek_hron_fsi1(level);
-    report.notes.push_back(fmt::format("  {:5d} {:8d} {:9d} {:6d}  {:.4e}  {:.4e}  {:10.4f}  {:10.4f}  {:.1e}  {:8.1f}",
+    report.notes.push_back(fmt::format("  {:5d} {:8d} {:9d} {:6d}  {:.4e}  {:.4e}  {:10.4f}  {:10.4f}  {:.1e}  {:.1e}  {:8.1f}",
                                        result.level, result.cells, result.unknowns, result.steps, result.ux_a,
-                                       result.uy_a, result.drag, result.lift, result.last_change, result.seconds));
+                                       result.uy_a, result.drag, result.lift, result.drift, result.range_uy,
+                                       result.seconds));
   }
   // The quick run is the coarse level 0 (h = 0.01 at the bodies, 2 cells across the beam): its
   // bounds are those of the benchmark widened by 10 % of the reference.

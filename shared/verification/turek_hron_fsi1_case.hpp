@@ -18,9 +18,10 @@ struct TurekHronResult {
   int cells;            ///< of the background mesh
   long unknowns;        ///< of the monolithic system
   int steps;
-  double ux_a, uy_a;    ///< displacement of A = (0.6, 0.2) [m]
-  double drag, lift;    ///< on cylinder and beam [N/m]
-  double last_change;   ///< relative change of uy_A over the last step
+  double ux_a, uy_a;    ///< displacement of A = (0.6, 0.2) [m], mean over the steady window
+  double drag, lift;    ///< on cylinder and beam [N/m], mean over the steady window
+  double drift;         ///< relative difference of the means of uy_A over the window's halves
+  double range_uy;      ///< relative range of uy_A over the window (the limit cycle of the cut)
   double seconds;
 };
 

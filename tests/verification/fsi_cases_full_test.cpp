@@ -1,5 +1,5 @@
-// The full FSI cases of issue 5 (label verification): Turek-Hron FSI1 on three levels against the
-// literature bounds, and the thin membrane on two meshes over two periods.
+// The full FSI cases of issue 5 (label verification): Turek-Hron FSI1 on levels 0 and 1 against the
+// literature bounds, and the thin membrane on three meshes over two periods.
 #include "verification/thin_membrane_leak_case.hpp"
 #include "verification/turek_hron_fsi1_case.hpp"
 #include "verification_test_support.hpp"

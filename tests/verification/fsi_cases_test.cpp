@@ -1,5 +1,5 @@
 // The quick versions of the FSI cases of issue 5 (CI): Turek-Hron FSI1 on the coarsest mesh (bounds
-// widened to 5 %) and the thin membrane on one mesh over one period.
+// widened by 10 %) and the thin membrane on two meshes over one period.
 #include "verification/thin_membrane_leak_case.hpp"
 #include "verification/turek_hron_fsi1_case.hpp"
 #include "verification_test_support.hpp"
