@@ -79,6 +79,7 @@ const structure::StructureState& MonolithicFsiSolver<dim, Coords>::structure_sta
 
 template <int dim, fem::CoordinateSystem Coords>
 bool MonolithicFsiSolver<dim, Coords>::on_structure(const Point<dim>& x) const {
+  if (problem_.rigid_bodies.empty()) return true;  // no distance query on the hot path of the assembly
   const double structure_distance = std::abs(surface_.level_set()->value(x));
   for (const auto& body : problem_.rigid_bodies)
     if (std::abs(body->value(x)) < structure_distance) return false;
@@ -126,10 +127,9 @@ physics::LinearSystem MonolithicFsiSolver<dim, Coords>::monolithic_system(const 
   CouplingTerms terms{{}, Eigen::VectorXd::Zero(n)};
   add_interface_coupling<dim, Coords>(flow_->space(), problem_.flow.parameters, trace_, form,
                                       [this](const Point<dim>& x) { return on_structure(x); }, n_flow, terms);
-  append_entries(flow.matrix, 0, terms.entries);
   const auto& matrices = structure_->matrices();
   append_entries(structure::effective_matrix(matrices, form.inertia), n_flow, terms.entries);
-  physics::LinearSystem system{Eigen::SparseMatrix<double>(n, n), std::move(terms.rhs)};
+  physics::LinearSystem system{flow.matrix, std::move(terms.rhs)};
   system.rhs.head(n_flow) += flow.rhs;
   system.rhs.tail(structure_->n_dofs()) += matrices.mass * form.history;
   if (contact_) {
@@ -138,7 +138,13 @@ physics::LinearSystem MonolithicFsiSolver<dim, Coords>::monolithic_system(const 
     append_entries(contact.matrix, n_flow, terms.entries);
     system.rhs.tail(structure_->n_dofs()) += contact.load;
   }
-  system.matrix.setFromTriplets(terms.entries.begin(), terms.entries.end());
+  // The flow matrix, widened to the monolithic size, plus the coupling and structure blocks: only
+  // those go through triplets.
+  system.matrix.conservativeResize(n, n);
+  Eigen::SparseMatrix<double> coupled(n, n);
+  coupled.setFromTriplets(terms.entries.begin(), terms.entries.end());
+  system.matrix += coupled;
+  system.matrix.makeCompressed();
   return system;
 }
 
