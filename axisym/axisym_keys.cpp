@@ -16,6 +16,13 @@ void declare_axisym_keys(config::Schema& schema) {
                      .doc = "pump design file (data/designs/*.yaml), relative to the case file"});
   schema.add(model, config::real("mesh.refinement", "", 1.0, 1.0, config::Range::at_least(0.25),
                                  "divides every element size of the background and membrane meshes (2: about 4x the cells)"));
+  const BackgroundMeshSize background;
+  schema.add(model, config::real("mesh.pump_head_mm", "mm", 1e-3, background.pump_head * 1e3, config::Range::closed(0.05, 5.0),
+                                 "background element size in the pump head (membrane, gaps, flanges), before mesh.refinement"));
+  const MembraneMeshSize membrane;
+  schema.add(model, config::real("mesh.membrane_cells_through_thickness", "", 1.0, membrane.cells_through_thickness,
+                                 config::Range::closed(2.0, 40.0),
+                                 "membrane element size = local thickness / this value, before mesh.refinement (6 gives >= 4 cells through the thickness)"));
 }
 
 pump::Design design_of(const config::Case& input) {
@@ -27,9 +34,15 @@ pump::Design design_of(const config::Case& input) {
 }
 
 BackgroundMeshSize background_mesh_size_of(const config::Case& input) {
-  return {.refinement = input.real("mesh.refinement")};
+  BackgroundMeshSize sizes;
+  sizes.pump_head = input.si("mesh.pump_head_mm");
+  sizes.refinement = input.real("mesh.refinement");
+  return sizes;
 }
 
-MembraneMeshSize membrane_mesh_size_of(const config::Case& input) { return {.refinement = input.real("mesh.refinement")}; }
+MembraneMeshSize membrane_mesh_size_of(const config::Case& input) {
+  return {.cells_through_thickness = input.real("mesh.membrane_cells_through_thickness"),
+          .refinement = input.real("mesh.refinement")};
+}
 
 }  // namespace wmbp::axisym

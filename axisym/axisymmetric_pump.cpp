@@ -83,6 +83,7 @@ AxisymmetricPump::AxisymmetricPump(const pump::CrossSection& section, const mesh
   solver_ = std::make_unique<fsi::MonolithicFsiSolver<2, Coords>>(
       background, membrane_, std::move(problem),
       fsi::FsiSettings{.time_step_s = settings.time_step_s(),
+                       .fluid_scheme = settings.numerics.fluid_scheme,
                        .structure_scheme = settings.numerics.structure_scheme,
                        .geometry = settings.numerics.geometry},
       contact_.get());

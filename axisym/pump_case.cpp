@@ -45,6 +45,8 @@ void declare_pump_keys(config::Schema& schema) {
            "periods over which the motion amplitude ramps up smoothly from zero (0: none)"));
   add({.path = "numerics.structure_scheme", .type = ValueType::choice, .default_value = std::string("backward"),
        .choices = {"backward", "newmark"}, .doc = "membrane time scheme: the thesis's backward scheme or Newmark"});
+  add({.path = "numerics.fluid_scheme", .type = ValueType::choice, .default_value = std::string("bdf1"),
+       .choices = {"bdf1", "bdf2"}, .doc = "fluid time scheme: BDF1 (the thesis, with the backward membrane scheme) or BDF2"});
   add({.path = "numerics.geometry", .type = ValueType::choice, .default_value = std::string("midpoint"),
        .choices = {"midpoint", "last_level"},
        .doc = "fluid cut by the membrane at the predicted midpoint of each step (mass balance O(dt^2)) or at the "
@@ -59,10 +61,18 @@ void declare_pump_keys(config::Schema& schema) {
   add(flag("scene.magnet_ring", true, "model the magnet ring (a rigid body moving with the holder)"));
   add(flag("scene.convection", true, "Navier-Stokes (false: unsteady Stokes)"));
   add(flag("contact.enabled", true, "relaxed penalty contact of the membrane with the flanges (Eqs. 3.41-3.45)"));
-  add(real("contact.eps_c", "mm", units::mm, 0.1, Range::positive(), "contact layer thickness eps_c (thesis 0.05-0.2 mm)"));
-  add(real("contact.gamma_c0", "Pa", 1.0, 1e5, Range::positive(),
+  // eps_c = 0.2 mm is the layer of the thesis's nominal J-shape point, gamma_c0 = 5e5 Pa the top of
+  // the range verified by contact-wall: with 0.1 mm and 1e5 Pa the J-shape membrane at 120 Hz,
+  // 1.06 mm crosses the lower flange (axisym/README.md, J-shape).
+  add(real("contact.eps_c", "mm", units::mm, 0.2, Range::positive(), "contact layer thickness eps_c (thesis 0.05-0.2 mm)"));
+  add(real("contact.gamma_c0", "Pa", 1.0, 5e5, Range::positive(),
            "contact penalty gamma_c0 (verified against crossing for 5e4-5e5 Pa, contact-wall case)"));
   add(flag("output.timeseries", true, "write timeseries.csv"));
+  add(integer("output.fields_every", PumpCase{}.fields_every_steps, Range::closed(0, 1000000),
+              "write the fluid and membrane fields for ParaView (fields.pvd, fields/*.vtu) at t = 0 and every N "
+              "steps (3: 14 levels per period at 42 steps per period; 0: none)"));
+  add(flag("output.fields_all_periods", false,
+           "fields from t = 0 on (false: over the last period only, the one the metrics describe)"));
 }
 
 PumpCase pump_case_from(const config::Case& input) {
@@ -88,6 +98,8 @@ PumpCase pump_case_from(const config::Case& input) {
                 .ramp_periods = input.si("numerics.ramp_periods"),
                 .structure_scheme = input.text("numerics.structure_scheme") == "newmark" ? fsi::StructureScheme::newmark
                                                                                        : fsi::StructureScheme::backward,
+                .fluid_scheme = input.text("numerics.fluid_scheme") == "bdf2" ? physics::TimeScheme::bdf2
+                                                                              : physics::TimeScheme::bdf1,
                 .geometry = input.text("numerics.geometry") == "last_level" ? fsi::GeometryCoupling::last_level
                                                                             : fsi::GeometryCoupling::midpoint_predicted,
                 .membrane_degree = int(input.integer("membrane.degree"))};
@@ -95,6 +107,8 @@ PumpCase pump_case_from(const config::Case& input) {
     throw InputError(input.where("numerics.ramp_periods"), "numerics.ramp_periods",
                      "must end before the last period, over which the metrics are taken", "< numerics.periods");
   c.write_timeseries = input.flag("output.timeseries");
+  c.fields_every_steps = int(input.integer("output.fields_every"));
+  c.fields_all_periods = input.flag("output.fields_all_periods");
   return c;
 }
 

@@ -24,6 +24,7 @@ struct PumpNumerics {
   int periods = 3;
   double ramp_periods = 0.0;  ///< smooth start of the holder motion (pump::HolderMotion)
   fsi::StructureScheme structure_scheme = fsi::StructureScheme::backward;
+  physics::TimeScheme fluid_scheme = physics::TimeScheme::bdf1;
   /// The midpoint geometry closes the pump's mass balance to O(dt^2) (fsi::GeometryCoupling).
   fsi::GeometryCoupling geometry = fsi::GeometryCoupling::midpoint_predicted;
   int membrane_degree = 2;
@@ -37,6 +38,10 @@ struct PumpCase {
   structure::ContactParameters contact;  ///< penalty and layer; the mesh size comes from the mesh
   PumpNumerics numerics;
   bool write_timeseries = true;
+  /// Fields for ParaView every this many steps (pump_fields.hpp); 0: none.
+  int fields_every_steps = 3;
+  /// Fields from the first step on; else over the last period only (what the metrics describe).
+  bool fields_all_periods = false;
 
   double time_step_s() const { return operating_point.period_s() / numerics.steps_per_period; }
 };

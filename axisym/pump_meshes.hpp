@@ -11,15 +11,16 @@ namespace wmbp::axisym {
 /// Element sizes of the background mesh [m]. Zones: the pump head (between the flanges, around the
 /// membrane and the holder) fine, the clearance between stator and ring medium, the moving bodies'
 /// paths medium, the rest of the chamber and the inlet channel coarse. Away from a finer zone the
-/// size grows by `grading` per unit distance. The defaults give a coarse mesh of a few thousand
-/// vertices (one operating point in about a minute); `refinement` divides every size, so that
-/// refinement 1, 2, 4 (about 4x the vertices each) make a convergence study.
+/// size grows by `grading` per unit distance. The defaults (about 6700 vertices for the flat
+/// design, 3 periods in about a minute) are the coarsest sizes whose flow rate is within a few per
+/// cent of finer meshes' (axisym/README.md, calibration); `refinement` divides every size, so that
+/// refinement 1, 1.25, 1.6 (about 1.6x the vertices each) make a convergence study.
 struct BackgroundMeshSize {
-  double pump_head = 0.35e-3;  ///< about 4 cells across the 1.36 mm gaps at the membrane tip
-  double ring_gap = 0.25e-3;   ///< 2 cells across the flat design's 0.5 mm clearance
-  double bodies = 0.6e-3;      ///< around the ring and the holder over their stroke
-  double chamber = 1.5e-3;     ///< the rest of the chamber (above the stator, beside the ring)
-  double inlet = 2.5e-3;       ///< the inlet channel
+  double pump_head = 0.2e-3;   ///< about 7 cells across the 1.36 mm gaps at the membrane tip
+  double ring_gap = 0.14e-3;   ///< 3–4 cells across the flat design's 0.5 mm clearance
+  double bodies = 0.32e-3;     ///< around the ring and the holder over their stroke
+  double chamber = 1.2e-3;     ///< the rest of the chamber (above the stator, beside the ring)
+  double inlet = 2.0e-3;       ///< the inlet channel
   double grading = 0.25;        ///< size growth per unit distance from a zone [-]
   double stroke_margin = 1e-3;  ///< zones around moving bodies extend this far beyond them at rest
   double refinement = 1.0;      ///< divides every size [-], > 0
@@ -29,7 +30,7 @@ struct BackgroundMeshSize {
 /// that the thin tip is finer than the rim. gmsh's edges scatter around the size it is asked for,
 /// hence the target is a little finer than thickness/4 for at least 4 cells through the thickness.
 struct MembraneMeshSize {
-  double cells_through_thickness = 6.0;
+  double cells_through_thickness = 7.5;
   double refinement = 1.0;  ///< divides the size [-], > 0
 };
 

@@ -3,6 +3,7 @@
 #include "axisym/axisym_keys.hpp"
 #include "axisym/axisymmetric_pump.hpp"
 #include "axisym/pump_checkpoint.hpp"
+#include "axisym/pump_fields.hpp"
 #include "axisym/pump_meshes.hpp"
 #include "core/errors.hpp"
 #include "core/units.hpp"
@@ -255,9 +256,17 @@ int run_pump(const config::Case& input, const std::filesystem::path& output_dire
   if (settings.write_timeseries) timeseries.emplace(output_directory / "timeseries.csv", timeseries_columns());
   if (timeseries)
     for (const auto& s : samples) timeseries->write_row(timeseries_row(s));
-
   const int steps = settings.numerics.steps_per_period * settings.numerics.periods;
   const int last_period_start = steps - settings.numerics.steps_per_period;
+  // A resumed run keeps the fields written up to its checkpoint in the collection.
+  std::optional<PumpFieldOutput> fields;
+  if (settings.fields_every_steps > 0) {
+    const FieldLevels levels{.every_steps = settings.fields_every_steps,
+                             .first_step = settings.fields_all_periods ? 0 : last_period_start};
+    fields.emplace(output_directory, levels,
+                   resumed ? std::span<const pump::PumpSample>(samples) : std::span<const pump::PumpSample>());
+    if (!resumed) fields->write(0, pump);
+  }
   StepTimes& times = progress.times;
   mesh::Index& unknowns = progress.unknowns;
   const int first_step = progress.step + 1;
@@ -286,6 +295,7 @@ int run_pump(const config::Case& input, const std::filesystem::path& output_dire
       progress.blood_damage.push_back(pump.blood_damage_sample());
       recorded_envelope.record(pump.envelope_displacements());
       if (timeseries) timeseries->write_row(timeseries_row(samples.back()));
+      if (fields) fields->write(n, pump);
       progress.step = n;
       if (test_stop && n == *test_stop) std::raise(SIGINT);
       if (signals.requested()) {
@@ -329,7 +339,12 @@ int run_pump(const config::Case& input, const std::filesystem::path& output_dire
   if (full_period) summary.update(pump_summary(samples, progress.blood_damage, section, settings));
   summary["modelled"] = {{"magnet_ring", settings.scene.magnet_ring}, {"contact", settings.scene.contact},
                          {"convection", settings.scene.convection}};
-  summary["left_out"] = {"non-axisymmetric membrane modes (axisymmetric model)", "fields for ParaView (not yet written)"};
+  if (fields)
+    summary["fields"] = {{"collection", PumpFieldOutput::collection_name.string()},
+                         {"every_steps", settings.fields_every_steps},
+                         {"first_step", settings.fields_all_periods ? 0 : last_period_start},
+                         {"levels", fields->levels()}};
+  summary["left_out"] = {"non-axisymmetric membrane modes (axisymmetric model)"};
   std::ofstream(output_directory / "summary.json") << summary.dump(2) << "\n";
   if (!envelope.empty()) write_envelope(pump, envelope, output_directory / "envelope.csv");
 
@@ -341,6 +356,7 @@ int run_pump(const config::Case& input, const std::filesystem::path& output_dire
                                        "`wmbp run --resume {}` goes on from its checkpoint.",
                                        progress.step, steps, 1e3 * pump.time(), output_directory.string()));
   if (!full_period) report.notes.push_back("Less than one period was simulated: no period metrics.");
+  if (fields) report.links.push_back(PumpFieldOutput::collection_name.string());
   if (timeseries && !envelope.empty()) {
     report.links.insert(report.links.end(), {"timeseries.csv", "envelope.csv"});
     const auto plots = pump_plots(output_directory);
@@ -359,6 +375,10 @@ int run_pump(const config::Case& input, const std::filesystem::path& output_dire
                input.name(), summary["flow_rate_l_min"].get<double>(), summary["hydraulic_power_W"].get<double>(),
                1e3 * summary["last_period_s"][0].get<double>(), 1e3 * summary["last_period_s"][1].get<double>(),
                summary["volume_balance"]["relative_imbalance"].get<double>(), samples.size() - 1, duration(wall));
+  if (fields && fields->levels_written() > 0)
+    fmt::print("{}: {} levels of fields for ParaView in {} ({:.1f} ms per level)\n", input.name(), fields->levels(),
+               (output_directory / PumpFieldOutput::collection_name).string(),
+               1e3 * fields->write_time_s() / fields->levels_written());
   for (const auto& note : report.notes) fmt::print("note: {}\n", note);
   fmt::print("results in {}\n", output_directory.string());
   if (interrupted) return exit_interrupted;

@@ -1,6 +1,7 @@
 #pragma once
 /// `wmbp run` for `model: axisym`: one operating point of the axisymmetric pump, from the case file
-/// to OUTDIR/{summary.json, timeseries.csv, envelope.csv, case.used.yaml, plots/, report.html}.
+/// to OUTDIR/{summary.json, timeseries.csv, envelope.csv, case.used.yaml, plots/, report.html} and the
+/// fields for ParaView, OUTDIR/fields.pvd with fields/*.vtu (pump_fields.hpp).
 ///
 /// Checkpoints: the state of the run (solver, samples, envelope window, timings) goes to
 /// OUTDIR/checkpoint.cbor every Checkpointing::every_steps steps and when the run is interrupted

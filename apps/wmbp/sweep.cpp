@@ -160,8 +160,11 @@ SweepRun run_points(const SweepPlan& plan, int jobs) {
     result.exit = *exit;
     result.wall_s = std::chrono::duration<double>(Clock::now() - started[k]).count();
     result.summary = read_summary(result.folder / "summary.json");
-    fmt::print("[{}/{}] {}: {} (exit {}) in {:.1f} s, log {}\n", k + 1, total, result.point->folder_name(), result.status(),
-               exit->exit_code, result.wall_s, (result.folder / "run.log").string());
+    const std::string flow = result.ok() && result.summary.contains("flow_rate_l_min")
+                                 ? fmt::format(": Q = {:.3f} l/min", result.summary["flow_rate_l_min"].get<double>())
+                                 : std::string();
+    fmt::print("[{}/{}] {}: {} (exit {}) in {:.1f} s{}, log {}\n", k + 1, total, result.point->folder_name(), result.status(),
+               exit->exit_code, result.wall_s, flow, (result.folder / "run.log").string());
     std::fflush(stdout);
   }
   return run;

@@ -9,15 +9,15 @@ description: J-shape holder wall 18 mm high from the membrane rim to the magnet 
 outlet:
   radius: 4
   z: 0
-lower_flange:
-  inner_z: 12.5
+lower_flange:      # as in the (calibrated) flat design
+  inner_z: 12.169117647
   cone_outer_radius: 22
-  outer_z: 10.5
-upper_flange:      # z = 15.5 + (r - 4)/9, as in the flat design
+  outer_z: 9.375
+upper_flange:      # as in the (calibrated) flat design
   inner_radius: 4
-  inner_z: 15.5
+  inner_z: 15.830882353
   outer_radius: 22
-  outer_z: 17.5
+  outer_z: 18.625
 housing:
   inner_radius: 27
   top_z: 48
@@ -38,11 +38,14 @@ membrane:
   inner_radius: 5
   outer_radius: 22
   mid_z: 14
-  thickness_inner: 0.5
-  thickness_outer: 1.5
+  # The flat design's membrane, whose thickness is the one scale fitted to the flat pump's in-vitro
+  # points (flat.yaml, axisym/README.md "Calibration"): the proposal's 0.5-1.5 mm times 2.5. The
+  # J-shape takes it as the proposal says ("same membrane and flanges"); nothing is fitted to it.
+  thickness_inner: 1.25
+  thickness_outer: 3.75
 holder:
   # A wall inner_radius <= r <= outer_radius rising from the membrane rim (mid-plane z = 14) to the
-  # ring's lower face top_z = 32: 18 mm high. Its foot has the rim's thickness (1.5) and is bonded to
+  # ring's lower face top_z = 32: 18 mm high. Its foot has the rim's thickness (3.75) and is bonded to
   # the rim edge r = 22; the J's bend joins foot and wall with two arcs.
   # ADJUSTED: the proposal asks for a bend of radius 2. With the wall's outer face at r = 23.5 and the
   # membrane rim at r = 22, an outer (convex) arc of radius R starts at r = 23.5 - R, inside the

@@ -3,8 +3,11 @@
 //   - a run with --checkpoint-every 5 that completes is the reference; a run stopped after step 10
 //     through the interruption path (the test hook WMBP_STOP_AFTER_STEPS raises SIGINT there)
 //     exits 130 with status "interrupted", a time series up to step 10 and a checkpoint; resumed,
-//     it ends with the reference's summary (every number but wall_s and step_times_s) to 1e-10;
-//   - resuming the reference from its last periodic checkpoint (step 15) gives its summary again;
+//     it ends with the reference's summary (every number but wall_s and step_times_s) to 1e-10
+//     and the reference's fields.pvd (levels 0, 3, ..., 15: those up to step 10 kept, the others
+//     written by the resumed run), character for character;
+//   - resuming the reference from its last periodic checkpoint (step 15) gives its summary and its
+//     fields.pvd again;
 //   - `run` without a case or --resume, or with both, and a missing or corrupt checkpoint exit 2,
 //     the latter naming the checkpoint file.
 #include "../cli/cli_harness.hpp"
@@ -25,7 +28,7 @@ using namespace cli_testing;
 using nlohmann::json;
 
 const std::string fast_flat_case = source("data/cases/pump/flat-default.yaml") +
-                                   " --set numerics.periods=1 --set operating_point.stroke_mm=0.5 "
+                                   " --set numerics.periods=1 --set operating_point.stroke_mm=0.5 --set mesh.refinement=0.6 "
                                    "--set numerics.steps_per_period=16";
 
 int rows(const fs::path& csv) {
@@ -92,12 +95,17 @@ TEST(PumpCheckpoints, AResumedRunEndsWithTheSummaryOfAnUninterruptedOne) {
   // The time series is written again up to the checkpoint, then appended: one row per level.
   EXPECT_EQ(rows(stopped / "timeseries.csv"), 17);
   EXPECT_EQ(rows(stopped / "envelope.csv"), 41);
+  const std::string reference_fields = slurp(reference / "fields.pvd");
+  // Levels 0, 3, ..., 15 of two datasets each, in 5 lines of XML.
+  EXPECT_EQ(std::count(reference_fields.begin(), reference_fields.end(), '\n'), 2 * 6 + 5);
+  EXPECT_EQ(slurp(stopped / "fields.pvd"), reference_fields);
 
   // The reference's last periodic checkpoint is at step 15: one step to go.
   const Result from_periodic = wmbp("run --resume " + reference.string(), folder);
   ASSERT_EQ(from_periodic.exit_code, 0) << from_periodic.err;
   EXPECT_NE(from_periodic.out.find("resumed at step 15"), std::string::npos) << from_periodic.out;
   expect_same_results(expected, json::parse(slurp(reference / "summary.json")));
+  EXPECT_EQ(slurp(reference / "fields.pvd"), reference_fields);
 }
 
 TEST(PumpCheckpoints, RunNeedsExactlyOneOfCaseAndResume) {

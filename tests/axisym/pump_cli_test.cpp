@@ -1,9 +1,14 @@
-// `wmbp run` on the axisymmetric pump end to end (default coarse mesh, one period):
+// `wmbp run` on the axisymmetric pump end to end (flat design, a mesh coarser than the default
+// (mesh.refinement 0.6) for test time, one period):
 //   - a run at a stroke that keeps the membrane clear of the flanges exits 0 and writes
 //     summary.json (flow rate, hydraulic power W = Q H, volume balance), timeseries.csv (one row per
-//     time level), envelope.csv (the points along the membrane), case.used.yaml and report.html;
-//   - with contact off at the design stroke the membrane tip crosses the lower flange: exit 3, the
-//     diagnostic names the wall, and the time series up to the failure is kept;
+//     time level), envelope.csv (the points along the membrane), case.used.yaml and report.html,
+//     and fields.pvd listing the fluid and membrane .vtu of every third level (output.fields_every),
+//     at the times of those levels, all of which exist;
+//   - with contact off at a 3 mm stroke (the holder alone moves 1.5 mm, beyond the 1.36 mm gap at the
+//     membrane tip) the membrane crosses a flange: exit 3, the
+//     diagnostic names the wall, and the time series up to the failure is kept, as is a fields.pvd
+//     listing the levels written before it;
 //   - a bad value exits 2 before anything is written.
 #include "../cli/cli_harness.hpp"
 
@@ -11,14 +16,31 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <regex>
 
 namespace {
 
 namespace fs = std::filesystem;
 using namespace cli_testing;
 
-const std::string flat_case = source("data/cases/pump/flat-default.yaml");
+const std::string flat_case = source("data/cases/pump/flat-default.yaml") + " --set mesh.refinement=0.6";
+
+struct PvdDataSet {
+  double time_s;
+  int part;
+  std::string file;
+};
+
+std::vector<PvdDataSet> pvd_datasets(const fs::path& pvd) {
+  const std::string text = slurp(pvd);
+  const std::regex dataset(R"re(<DataSet timestep="([^"]+)" group="" part="(\d)" file="([^"]+)")re");
+  std::vector<PvdDataSet> datasets;
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), dataset); it != std::sregex_iterator(); ++it)
+    datasets.push_back({std::stod((*it)[1]), std::stoi((*it)[2]), (*it)[3]});
+  return datasets;
+}
 
 int rows(const fs::path& csv) {
   const std::string text = slurp(csv);
@@ -42,11 +64,28 @@ TEST(PumpRun, WritesTheMetricsOfOnePeriod) {
   EXPECT_EQ(rows(output / "envelope.csv"), 41);
   for (const char* file : {"case.used.yaml", "report.html"}) EXPECT_TRUE(fs::exists(output / file)) << file;
   EXPECT_NE(result.out.find("l/min"), std::string::npos) << result.out;
+
+  // Levels 0, 3, ..., 42 at t = n T / 42 (T = 1/120 s), fluid (part 0) then membrane (part 1).
+  const auto datasets = pvd_datasets(output / "fields.pvd");
+  ASSERT_EQ(datasets.size(), 30u);
+  EXPECT_EQ(summary["fields"]["levels"], 15);
+  for (std::size_t k = 0; k < datasets.size(); ++k) {
+    const int step = 3 * int(k / 2);
+    EXPECT_NEAR(datasets[k].time_s, step / 42.0 / 120.0, 1e-15) << k;
+    EXPECT_EQ(datasets[k].part, int(k % 2));
+    char file[64];
+    std::snprintf(file, sizeof file, "fields/%s_%06d.vtu", k % 2 ? "membrane" : "fluid", step);
+    EXPECT_EQ(datasets[k].file, file);
+    EXPECT_TRUE(fs::exists(output / datasets[k].file)) << datasets[k].file;
+    EXPECT_NE(slurp(output / datasets[k].file).find("<VTKFile type=\"UnstructuredGrid\""), std::string::npos);
+  }
+  EXPECT_FALSE(fs::exists(output / "fields.pvd.tmp"));
 }
 
 TEST(PumpRun, MembraneCrossingAFlangeWithoutContactStopsWithExit3) {
   const fs::path folder = scratch(), output = folder / "out";
-  const Result result = wmbp("run " + flat_case + " --set numerics.periods=1 --set contact.enabled=false -o " +
+  const Result result = wmbp("run " + flat_case + " --set numerics.periods=1 --set contact.enabled=false "
+                             "--set operating_point.stroke_mm=3 -o " +
                                  output.string(), folder);
   ASSERT_EQ(result.exit_code, 3) << result.err << result.out;
   const auto summary = nlohmann::json::parse(slurp(output / "summary.json"));
@@ -54,6 +93,9 @@ TEST(PumpRun, MembraneCrossingAFlangeWithoutContactStopsWithExit3) {
   EXPECT_NE(summary["diagnostic"].get<std::string>().find("crossed the wall"), std::string::npos);
   EXPECT_GT(rows(output / "timeseries.csv"), 5);
   EXPECT_EQ(rows(output / "timeseries.csv"), summary["steps"].get<int>() + 1);
+  const auto datasets = pvd_datasets(output / "fields.pvd");
+  EXPECT_EQ(datasets.size(), 2u * (summary["steps"].get<int>() / 3 + 1));
+  for (const auto& dataset : datasets) EXPECT_TRUE(fs::exists(output / dataset.file)) << dataset.file;
 }
 
 TEST(PumpRun, BadValueExits2AndWritesNothing) {

@@ -73,9 +73,10 @@ TEST_P(BackgroundMesh, TagsAreaVolumeAndCoarseDefault) {
     EXPECT_FALSE(mesh.facets_with_tag(name).empty()) << name;
   EXPECT_NEAR(mesh_area(mesh), section.outline.area(), 1e-10 * section.outline.area());
   EXPECT_NEAR(mesh_revolved_volume(mesh), section.chamber_volume, 1e-10 * section.chamber_volume);
-  // The default is the coarse mesh of a quick operating point.
-  EXPECT_GE(mesh.n_vertices(), 2000);
-  EXPECT_LE(mesh.n_vertices(), 5000);
+  // The default mesh of an operating point in about a minute (axisym/README.md, convergence: its flow
+  // rate within a few per cent of the 1.6x finer mesh's).
+  EXPECT_GE(mesh.n_vertices(), 4000);
+  EXPECT_LE(mesh.n_vertices(), 10000);
   fmt::print("{}: background mesh {} vertices, {} triangles\n", GetParam(), mesh.n_vertices(), mesh.n_cells());
 }
 
@@ -140,7 +141,7 @@ TEST(MembraneMesh, FourCellsThroughTheThicknessTagsAndVolume) {
       fewest = std::min(fewest, cells_through_thickness(mesh, m, r));
     }
     EXPECT_GE(fewest, 4.0) << name;
-    // The rim, bonded to the holder, is one straight edge of 1.5 mm: its facets add up to it.
+    // The rim, bonded to the holder, is one straight edge of the rim's thickness: its facets add up to it.
     double rim = 0.0;
     for (const mesh::Index f : mesh.facets_with_tag("holder")) rim += mesh.facet_measure(f);
     EXPECT_NEAR(rim, m.thickness_outer * 1e-3, 1e-15);

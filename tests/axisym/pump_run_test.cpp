@@ -1,5 +1,6 @@
 // The axisymmetric pump scene (axisym/axisymmetric_pump) over one period of the flat design at a
-// reduced stroke (0.5 mm: the membrane stays clear of the flanges), default coarse mesh:
+// reduced stroke (0.5 mm: the membrane stays clear of the flanges), on meshes coarser than the
+// default (refinement 0.6) for test time:
 //   - the trailing-edge sensor sits on the rim bonded to the holder, so it follows phi(t) =
 //     stroke/2 sin(2 pi f t) exactly (thesis Eq. 3.4, strong Dirichlet motion);
 //   - mass balance: V_out - V_in equals the membrane's volume change over the period, below 1e-3 of
@@ -29,8 +30,8 @@ struct OnePeriod {
 
 OnePeriod run_one_period(double head_mmHg) {
   const pump::CrossSection section = pump::cross_section(pump::load_design(designs / "flat.yaml"));
-  const auto background = background_mesh(section);
-  const auto membrane = membrane_mesh(section);
+  const auto background = background_mesh(section, {.refinement = 0.6});
+  const auto membrane = membrane_mesh(section, {.refinement = 0.6});
   PumpCase settings;
   settings.operating_point = {.head_Pa = head_mmHg * units::mmHg, .frequency_Hz = 120.0, .stroke_m = 0.5e-3,
                               .outlet_pressure_Pa = 120.0 * units::mmHg};
