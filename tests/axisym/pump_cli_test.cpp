@@ -6,9 +6,8 @@
 //     and fields.pvd listing the fluid and membrane .vtu of every third level (output.fields_every),
 //     at the times of those levels, all of which exist;
 //   - with contact off at a 3 mm stroke (the holder alone moves 1.5 mm, beyond the 1.36 mm gap at the
-//     membrane tip) the membrane crosses a flange: exit 3, the
-//     diagnostic names the wall, and the time series up to the failure is kept, as is a fields.pvd
-//     listing the levels written before it;
+//     membrane tip) the membrane crosses a flange: exit 3, the diagnostic names the wall, and the
+//     time series up to the failure is kept, as is a fields.pvd listing the levels written before it;
 //   - a bad value exits 2 before anything is written.
 #include "../cli/cli_harness.hpp"
 

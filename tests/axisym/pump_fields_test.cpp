@@ -7,7 +7,8 @@
 //     cells (no slip), u_r = 0 at every point on the axis r = 0; cells without fluid carry zeros;
 //   - the membrane dataset: the axial displacement of the vertices bonded to the holder is
 //     phi(t) = stroke/2 sin(2 pi f t) (thesis Eq. 3.4) to 1e-15 m, and its von Mises stress is the
-//     one of the blood-damage metrics (same maximum).
+//     one of the blood-damage metrics (same maximum);
+//   - the levels written by default: every third step of the last period (FieldLevels).
 #include "axisym/axisymmetric_pump.hpp"
 #include "axisym/pump_fields.hpp"
 #include "axisym/pump_meshes.hpp"
@@ -152,6 +153,22 @@ TEST_F(PumpFields, MembraneRimFollowsTheHolderAndCarriesTheMetricsStress) {
   const std::vector<double>& stress = array(grid.cell_data(), "von_mises_Pa");
   EXPECT_DOUBLE_EQ(*std::max_element(stress.begin(), stress.end()),
                    pump_->blood_damage_sample().membrane_von_mises.max);
+}
+
+// The default schedule writes the last period only: for 3 periods of 42 steps, every third level
+// from step 84 on (15 levels, 84 and 126 included), none before.
+TEST(FieldLevels, LastPeriodEveryThirdStep) {
+  const FieldLevels levels{.every_steps = 3, .first_step = 84};
+  int written = 0;
+  for (int step = 0; step <= 126; ++step)
+    if (levels.includes(step)) {
+      EXPECT_GE(step, 84);
+      EXPECT_EQ((step - 84) % 3, 0) << step;
+      ++written;
+    }
+  EXPECT_EQ(written, 15);
+  EXPECT_TRUE(levels.includes(126));
+  EXPECT_FALSE(levels.includes(81));
 }
 
 }  // namespace
