@@ -28,7 +28,8 @@ TEST(FlatHqVerification, CalibratedFlatDesignAgainstTheInVitroPoints) {
                              folder);
   ASSERT_EQ(result.exit_code, 0) << result.err << result.out;
   std::map<int, double> flow_l_min;
-  for (const auto& point : nlohmann::json::parse(slurp(output / "summary.json"))["points"]) {
+  const auto sweep = nlohmann::json::parse(slurp(output / "summary.json"));
+  for (const auto& point : sweep["points"]) {
     const auto run = nlohmann::json::parse(slurp(output / point["folder"].get<std::string>() / "summary.json"));
     const int head = int(std::lround(run["operating_point"]["H_mmHg"].get<double>()));
     flow_l_min[head] = run["flow_rate_l_min"].get<double>();
