@@ -56,6 +56,8 @@ class PumpFieldOutput {
   int levels() const { return int(collection_.entries().size()) / 2; }
   /// Levels written by this object and the wall time they took [s].
   int levels_written() const { return levels_written_; }
+  /// The levels it writes.
+  const FieldLevels& schedule() const { return levels_; }
   double write_time_s() const { return write_time_s_; }
 
  private:

@@ -341,8 +341,8 @@ int run_pump(const config::Case& input, const std::filesystem::path& output_dire
                          {"convection", settings.scene.convection}};
   if (fields)
     summary["fields"] = {{"collection", PumpFieldOutput::collection_name.string()},
-                         {"every_steps", settings.fields_every_steps},
-                         {"first_step", settings.fields_all_periods ? 0 : last_period_start},
+                         {"every_steps", fields->schedule().every_steps},
+                         {"first_step", fields->schedule().first_step},
                          {"levels", fields->levels()}};
   summary["left_out"] = {"non-axisymmetric membrane modes (axisymmetric model)"};
   std::ofstream(output_directory / "summary.json") << summary.dump(2) << "\n";
