@@ -3,6 +3,8 @@
 #include "config/key_specs.hpp"
 #include "core/units.hpp"
 
+#include <numbers>
+
 namespace wmbp::axisym {
 namespace {
 
@@ -35,6 +37,9 @@ void declare_pump_keys(config::Schema& schema) {
   add(real("membrane.density", "kg/m^3", 1.0, membrane.density, Range::positive(), "membrane density (thesis Table 4.3)"));
   add(real("membrane.lambda", "MPa", 1e6, membrane.lambda / 1e6, Range::positive(), "membrane first Lame parameter"));
   add(real("membrane.mu", "MPa", 1e6, membrane.mu / 1e6, Range::positive(), "membrane shear modulus"));
+  add(real("membrane.loss_factor", "", 1.0, 0.0, Range::closed(0.0, 2.0),
+           "viscoelastic loss factor eta of the membrane at the operating frequency (Kelvin-Voigt damping, "
+           "modal damping ratio eta/2 there; 0: elastic, as the thesis)"));
   add(integer("membrane.degree", numerics.membrane_degree, Range::closed(1, 2),
               "Lagrange degree of the membrane displacement (1 locks: thin and nearly incompressible)"));
 
@@ -87,8 +92,11 @@ PumpCase pump_case_from(const config::Case& input) {
                       .pressure_jump = input.si("penalties.gamma_p"),
                       .ghost = input.si("penalties.gamma_g"),
                       .nitsche = input.si("penalties.gamma_sigma")};
+  // A loss factor eta measured at the pump's frequency is the Kelvin–Voigt tau = eta / (2 pi f).
   c.membrane = {.density = input.si("membrane.density"), .lambda = input.si("membrane.lambda"),
-                .mu = input.si("membrane.mu")};
+                .mu = input.si("membrane.mu"),
+                .retardation_time = input.si("membrane.loss_factor") /
+                                    (2.0 * std::numbers::pi * c.operating_point.frequency_Hz)};
   c.scene = {.magnet_ring = input.flag("scene.magnet_ring"), .contact = input.flag("contact.enabled"),
              .convection = input.flag("scene.convection")};
   c.contact.penalty = input.si("contact.gamma_c0");

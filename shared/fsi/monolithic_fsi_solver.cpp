@@ -157,10 +157,10 @@ physics::LinearSystem MonolithicFsiSolver<dim, Coords>::monolithic_system(const 
   add_interface_coupling<dim, Coords>(flow_->space(), problem_.flow.parameters, trace_, form,
                                       [this](const Point<dim>& x) { return on_structure(x); }, n_flow, terms);
   const auto& matrices = structure_->matrices();
-  append_entries(structure::effective_matrix(matrices, form.inertia), n_flow, terms.entries);
+  append_entries(structure::effective_matrix(matrices, form), n_flow, terms.entries);
   physics::LinearSystem system{flow.matrix, std::move(terms.rhs)};
   system.rhs.head(n_flow) += flow.rhs;
-  system.rhs.tail(structure_->n_dofs()) += matrices.mass * form.history;
+  system.rhs.tail(structure_->n_dofs()) += structure::step_load(matrices, form);
   if (contact_) {
     // The active contact boundary of d^n, explicit as the geometry (thesis §3.4.3), joined by where
     // the structure is headed (d^n + dt v^n): a membrane tip moving faster than eps_c per step

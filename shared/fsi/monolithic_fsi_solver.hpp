@@ -7,8 +7,9 @@
 ///   [ B^T P   H ] [P] = [F^p]
 ///   [ E^T H^T S ] [D]   [F^d]
 /// by UMFPACK (the default, and the reference), or by GMRES with the block Gauss-Seidel
-/// preconditioner of Eq. (3.61) (block_preconditioner.hpp), meant for 3D. S = inertia M + K is the structure's StepForm (the thesis's backward scheme,
-/// or Newmark's average acceleration), so the structure velocity on the interface is
+/// preconditioner of Eq. (3.61) (block_preconditioner.hpp), meant for 3D. S = inertia M +
+/// (1 + tau c_v) K is the structure's StepForm (the thesis's backward scheme, or Newmark's average
+/// acceleration; tau of a viscoelastic membrane), so the structure velocity on the interface is
 /// c_v d^{n+1} + g0.
 ///
 /// Geometry: the explicit coupling of the thesis (Ω^f ≈ Ω^f(d^n), Σ ≈ Σ(d^n)): before each step the

@@ -232,7 +232,7 @@ concept LinearStepScheme = requires(Scheme scheme, const Eigen::VectorXd& displa
 };
 
 /// Advances `scheme` (built on `matrices` and `motion`) by one step with contact: solves
-///   (inertia M + K + C_h(Gamma^c(d^n))) d^{n+1} = M history + F_c(Gamma^c(d^n))
+///   (effective_matrix + C_h(Gamma^c(d^n))) d^{n+1} = step_load + F_c(Gamma^c(d^n))
 /// with the prescribed motion at t^{n+1}, factorised anew because Gamma^c changes, checks that
 /// d^{n+1} crosses no wall (NumericalFailure otherwise, the scheme keeping d^n) and completes the
 /// step. Returns the contact report of d^{n+1}.
@@ -241,10 +241,9 @@ ContactReport<dim> advance_with_contact(Scheme& scheme, const StructureMatrices&
                                         const DirichletMotion<dim>& motion, const ContactModel<dim, Coords>& contact) {
   const StepForm form = scheme.step_form();
   const ContactSystem system = contact.assemble(scheme.state().displacement);
-  const Eigen::SparseMatrix<double> step_matrix = effective_matrix(matrices, form.inertia) + system.matrix;
+  const Eigen::SparseMatrix<double> step_matrix = effective_matrix(matrices, form) + system.matrix;
   const ConstrainedSolver solver(step_matrix, motion.dofs());
-  const Eigen::VectorXd displacement =
-      solver.solve(matrices.mass * form.history + system.load, motion.values(form.time));
+  const Eigen::VectorXd displacement = solver.solve(step_load(matrices, form) + system.load, motion.values(form.time));
   contact.check_penetration(displacement, form.time);
   scheme.complete_step(displacement);
   return contact.report(displacement);

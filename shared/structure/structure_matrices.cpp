@@ -28,7 +28,7 @@ StructureMatrices assemble(const fem::DofMap<dim>& dofs, const ElasticMaterial& 
   const auto layout = displacement_layout(dofs);
   fem::SparsityBuilder pattern(layout.n_dofs());
   fem::couple_cells(pattern, dofs, layout);
-  StructureMatrices matrices{pattern.build(), pattern.build()};
+  StructureMatrices matrices{pattern.build(), pattern.build(), material.retardation_time};
   fem::MatrixAssembler mass(matrices.mass), stiffness(matrices.stiffness);
 
   // Exact for the mass (degree 2p) and the planar stiffness; one more for the weight r.

@@ -30,6 +30,7 @@ fem::BlockLayout displacement_layout(const fem::DofMap<dim>& dofs) {
 struct StructureMatrices {
   Eigen::SparseMatrix<double> mass;       ///< M [kg] (axisymmetric: of the full revolution)
   Eigen::SparseMatrix<double> stiffness;  ///< K [N/m]
+  double retardation_time = 0.0;          ///< the damping matrix is C = retardation_time K [s]
 };
 
 /// Assembles M and K on the degree-1 or degree-2 dof map `dofs`, in displacement_layout order.

@@ -16,8 +16,14 @@ void check_level_size(const StructureState& state, const StructureMatrices& matr
 
 }  // namespace
 
-Eigen::SparseMatrix<double> effective_matrix(const StructureMatrices& matrices, double inertia) {
-  return matrices.stiffness + inertia * matrices.mass;
+Eigen::SparseMatrix<double> effective_matrix(const StructureMatrices& matrices, const StepForm& form) {
+  return (1.0 + matrices.retardation_time * form.velocity_coefficient) * matrices.stiffness + form.inertia * matrices.mass;
+}
+
+Eigen::VectorXd step_load(const StructureMatrices& matrices, const StepForm& form) {
+  Eigen::VectorXd load = matrices.mass * form.history;
+  if (matrices.retardation_time > 0.0) load += matrices.retardation_time * (matrices.stiffness * form.velocity_offset);
+  return load;
 }
 
 MechanicalEnergy mechanical_energy(const StructureMatrices& matrices, const StructureState& state) {
@@ -32,10 +38,11 @@ NewmarkScheme<dim>::NewmarkScheme(const StructureMatrices& matrices, const Diric
       motion_(&motion),
       time_step_(time_step),
       state_(std::move(initial)) {
-  // M a^0 = -K d^0 on the free dofs; the constrained dofs follow their prescribed history.
+  // M a^0 = -K (d^0 + tau v^0) on the free dofs; the constrained dofs follow their prescribed history.
   const ConstrainedSolver mass_solver(matrices.mass, motion.dofs());
-  state_.acceleration = mass_solver.solve(-(matrices.stiffness * state_.displacement),
-                                          motion.accelerations(state_.time, time_step));
+  state_.acceleration = mass_solver.solve(
+      -(matrices.stiffness * (state_.displacement + matrices.retardation_time * state_.velocity)),
+      motion.accelerations(state_.time, time_step));
 }
 
 template <int dim>
@@ -71,8 +78,8 @@ void NewmarkScheme<dim>::restore(const SchemeLevel& level) {
 template <int dim>
 void NewmarkScheme<dim>::step() {
   const StepForm form = step_form();
-  if (!solver_) solver_.emplace(effective_matrix(*matrices_, form.inertia), motion_->dofs());
-  complete_step(solver_->solve(matrices_->mass * form.history, motion_->values(form.time)));
+  if (!solver_) solver_.emplace(effective_matrix(*matrices_, form), motion_->dofs());
+  complete_step(solver_->solve(step_load(*matrices_, form), motion_->values(form.time)));
 }
 
 template <int dim>
@@ -121,8 +128,8 @@ void BackwardScheme<dim>::restore(const SchemeLevel& level) {
 template <int dim>
 void BackwardScheme<dim>::step() {
   const StepForm form = step_form();
-  if (!solver_) solver_.emplace(effective_matrix(*matrices_, form.inertia), motion_->dofs());
-  complete_step(solver_->solve(matrices_->mass * form.history, motion_->values(form.time)));
+  if (!solver_) solver_.emplace(effective_matrix(*matrices_, form), motion_->dofs());
+  complete_step(solver_->solve(step_load(*matrices_, form), motion_->values(form.time)));
 }
 
 template class NewmarkScheme<2>;

@@ -1,6 +1,7 @@
 #pragma once
-/// Time integration of the semi-discrete structure  M d'' + K d = 0  with prescribed motion on the
-/// constrained dofs (thesis Eq. 3.2c, 3.29). Each scheme factorises its effective matrix once, at
+/// Time integration of the semi-discrete structure  M d'' + C d' + K d = 0  with prescribed motion on
+/// the constrained dofs (thesis Eq. 3.2c, 3.29; C = tau K of a Kelvin–Voigt material, 0 in the
+/// thesis; the formulas below are written for C = 0, StepForm adds C). Each scheme factorises its effective matrix once, at
 /// the first step(), so a time step is one back substitution.
 ///
 /// NewmarkScheme, average acceleration (beta = 1/4, gamma = 1/2):
@@ -18,7 +19,7 @@
 /// Both schemes write their step as a StepForm, linear in the new displacement, so that a solver
 /// that couples the structure to more unknowns or loads (the fluid of a monolithic FSI step, the
 /// contact penalty) assembles the same step: it solves its own system with the block
-/// inertia M + K and the load M history, then hands d^{n+1} back to complete_step().
+/// effective_matrix() and the load step_load(), then hands d^{n+1} back to complete_step().
 #include "structure/constrained_solver.hpp"
 #include "structure/dirichlet_motion.hpp"
 #include "structure/structure_matrices.hpp"
@@ -42,13 +43,12 @@ struct MechanicalEnergy {
 
 MechanicalEnergy mechanical_energy(const StructureMatrices& matrices, const StructureState& state);
 
-/// The matrix inertia M + K of a StepForm.
-Eigen::SparseMatrix<double> effective_matrix(const StructureMatrices& matrices, double inertia);
-
 /// One step of a scheme as a linear system in the new displacement d^{n+1}:
-///   (inertia M + K) d^{n+1} = M history (+ the loads of the coupled solver),
+///   M d''^{n+1} + C d'^{n+1} + K d^{n+1} = (the loads of the coupled solver),
+///   d''^{n+1} = inertia d^{n+1} - history,
 ///   d'^{n+1} = velocity_coefficient d^{n+1} - velocity_offset,
-/// the second line being how the coupled solver sees the structure velocity (thesis Eq. 3.36).
+/// the last line being also how the coupled solver sees the structure velocity (thesis Eq. 3.36).
+/// With C = tau K the system is effective_matrix() d^{n+1} = step_load() (+ loads).
 struct StepForm {
   double time = 0.0;                 ///< t^{n+1} [s]
   double inertia = 0.0;              ///< [1/s^2]
@@ -56,6 +56,11 @@ struct StepForm {
   double velocity_coefficient = 0.0; ///< [1/s]
   Eigen::VectorXd velocity_offset;   ///< [m/s]
 };
+
+/// inertia M + (1 + tau velocity_coefficient) K.
+Eigen::SparseMatrix<double> effective_matrix(const StructureMatrices& matrices, const StepForm& form);
+/// M history + tau K velocity_offset.
+Eigen::VectorXd step_load(const StructureMatrices& matrices, const StepForm& form);
 
 /// What a scheme needs to go on exactly from a time level (a checkpoint).
 struct SchemeLevel {
@@ -70,7 +75,7 @@ class NewmarkScheme {
   static constexpr double gamma = 0.5;
 
   /// Starts from `initial` displacement and velocity (its acceleration is computed from the
-  /// equation of motion and, on the constrained dofs, from the prescribed history). The matrices
+  /// equation of motion, M a^0 = -K d^0 - C v^0, and, on the constrained dofs, from the prescribed history). The matrices
   /// and the motion must outlive the scheme. `time_step` dt [s].
   NewmarkScheme(const StructureMatrices& matrices, const DirichletMotion<dim>& motion, double time_step,
                 StructureState initial);
@@ -94,7 +99,7 @@ class NewmarkScheme {
   const StructureMatrices* matrices_;
   const DirichletMotion<dim>* motion_;
   double time_step_;
-  std::optional<ConstrainedSolver> solver_;  ///< of inertia M + K, made by the first step()
+  std::optional<ConstrainedSolver> solver_;  ///< of effective_matrix(), made by the first step()
   StructureState state_;
 };
 
@@ -123,7 +128,7 @@ class BackwardScheme {
   const StructureMatrices* matrices_;
   const DirichletMotion<dim>* motion_;
   double time_step_;
-  std::optional<ConstrainedSolver> solver_;  ///< of inertia M + K, made by the first step()
+  std::optional<ConstrainedSolver> solver_;  ///< of effective_matrix(), made by the first step()
   StructureState state_;
   Eigen::VectorXd previous_displacement_;
 };

@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <numbers>
 
 namespace wmbp::structure::testing {
@@ -19,33 +20,58 @@ namespace {
 const ElasticMaterial material = ElasticMaterial::from_young_poisson(1.0e6, 0.3, 1000.0);
 
 /// A strip [0, L] x [0, H] with u_y = 0 on the sides y = 0, H, u_x = 0 at x = 0 and
-/// u_x = A sin(omega t) at x = L: a 1D compression wave of speed c = sqrt((lambda + 2 mu) / rho),
-///   u_x(x, t) = A sin(k x) / sin(k L) sin(omega t),  k = omega / c,
-/// started from its own initial state (u = 0, v = A omega sin(kx) / sin(kL)).
+/// u_x = A sin(omega t) at x = L: a 1D compression wave in a Kelvin–Voigt material of retardation
+/// time tau, rho u_tt = (lambda + 2 mu) (u_xx + tau u_xxt), whose periodic solution is
+///   u_x(x, t) = Re[-i A sin(kappa x) / sin(kappa L) e^{i omega t}],
+///   kappa = (omega / c) / sqrt(1 + i omega tau),  c = sqrt((lambda + 2 mu) / rho)
+/// (real kappa = k and u_x = A sin(k x) / sin(k L) sin(omega t) when tau = 0), started from its own
+/// initial state.
 struct DrivenStrip {
   static constexpr double length = 1.0, height = 0.1, amplitude = 1e-3;
   double wave_speed = std::sqrt((material.lambda + 2.0 * material.mu) / material.density);
-  double omega = 1.5 * wave_speed / length;  // k L = 1.5, below the first resonance pi / 2
-  double k = omega / wave_speed;
+  double omega;
+  double tau;
+  std::complex<double> kappa;
 
-  double exact(double x, double t) const { return amplitude * std::sin(k * x) / std::sin(k * length) * std::sin(omega * t); }
+  /// kL = omega L / c; the default 1.5 is below the first resonance pi.
+  explicit DrivenStrip(double kL = 1.5, double retardation_time = 0.0)
+      : omega(kL * wave_speed / length),
+        tau(retardation_time),
+        kappa(omega / wave_speed / std::sqrt(std::complex<double>(1.0, omega * tau))) {}
+
+  std::complex<double> shape(double x) const {
+    return std::complex<double>(0.0, -amplitude) * std::sin(kappa * x) / std::sin(kappa * length);
+  }
+  double exact(double x, double t) const { return std::real(shape(x) * std::polar(1.0, omega * t)); }
   double exact_velocity(double x, double t) const {
-    return amplitude * omega * std::sin(k * x) / std::sin(k * length) * std::cos(omega * t);
+    return std::real(std::complex<double>(0.0, omega) * shape(x) * std::polar(1.0, omega * t));
   }
 };
 
-/// The strip on its mesh, its right end driven, starting with the exact solution's velocity.
+/// The strip on its mesh, its right end driven, starting with the exact solution's state.
 struct DrivenStripStructure {
   DrivenStrip strip;
   mesh::SimplexMesh<2> mesh = mesh::structured_simplex_mesh<2>({0.0, 0.0}, {strip.length, strip.height}, {40, 2});
-  ElasticStructure<2> structure{
-      mesh, material,
-      {held<2>("left", {true, false}), held<2>("bottom", {false, true}), held<2>("top", {false, true}),
-       PrescribedMotion<2>{"right", {true, false}, [omega = strip.omega](const Point<2>&, double t) {
-                             return Vector<2>(DrivenStrip::amplitude * std::sin(omega * t), 0.0);
-                           }}}};
+  ElasticStructure<2> structure;
+
+  explicit DrivenStripStructure(DrivenStrip driven = DrivenStrip())
+      : strip(driven),
+        structure(mesh, viscoelastic(strip.tau),
+                  {held<2>("left", {true, false}), held<2>("bottom", {false, true}), held<2>("top", {false, true}),
+                   PrescribedMotion<2>{"right", {true, false}, [omega = strip.omega](const Point<2>&, double t) {
+                                         return Vector<2>(DrivenStrip::amplitude * std::sin(omega * t), 0.0);
+                                       }}}) {}
+
+  static ElasticMaterial viscoelastic(double tau) {
+    ElasticMaterial damped = material;
+    damped.retardation_time = tau;
+    return damped;
+  }
   StructureState initial_state() const {
     StructureState initial = structure.at_rest(0.0);
+    initial.displacement = interpolate_displacement<2>(structure.dofs(), [&](const Point<2>& x) {
+      return Vector<2>(strip.exact(x[0], 0.0), 0.0);
+    });
     initial.velocity = interpolate_displacement<2>(structure.dofs(), [&](const Point<2>& x) {
       return Vector<2>(strip.exact_velocity(x[0], 0.0), 0.0);
     });
@@ -54,8 +80,8 @@ struct DrivenStripStructure {
 };
 
 template <template <int> class Scheme>
-double driven_strip_error(int steps_per_period) {
-  const DrivenStripStructure scene;
+double driven_strip_error(int steps_per_period, DrivenStrip strip_driven = DrivenStrip()) {
+  const DrivenStripStructure scene(strip_driven);
   const DrivenStrip& strip = scene.strip;
   const double omega = strip.omega;
   const ElasticStructure<2>& structure = scene.structure;
@@ -75,6 +101,21 @@ TEST(StructureTimeIntegration, NewmarkIsSecondOrderWithMovingBoundary) {
   std::printf("Newmark driven strip: error %.3e (T/32), %.3e (T/64)\n", coarse, fine);
   EXPECT_LT(fine, 5e-3);
   EXPECT_NEAR(std::log2(coarse / fine), 2.0, 0.15);
+}
+
+TEST(StructureTimeIntegration, KelvinVoigtDampingNearResonanceWithNewmarkAndTheBackwardScheme) {
+  // kL = 3 is close to the first resonance pi, where a loss factor omega tau = 0.2 halves the
+  // amplitude of the elastic strip: the damping C = tau K must enter with its exact weight.
+  const DrivenStrip damped(3.0, 0.2 / DrivenStrip(3.0).omega), elastic(3.0);
+  EXPECT_LT(std::abs(damped.shape(damped.length / 2)), 0.6 * std::abs(elastic.shape(elastic.length / 2)));
+  const double coarse = driven_strip_error<NewmarkScheme>(64, damped), fine = driven_strip_error<NewmarkScheme>(128, damped);
+  const double backward_coarse = driven_strip_error<BackwardScheme>(256, damped),
+               backward_fine = driven_strip_error<BackwardScheme>(512, damped);
+  std::printf("damped strip near resonance: Newmark error %.3e (T/64), %.3e (T/128); backward %.3e (T/256), %.3e (T/512)\n",
+              coarse, fine, backward_coarse, backward_fine);
+  EXPECT_LT(fine, 5e-3);
+  EXPECT_NEAR(std::log2(coarse / fine), 2.0, 0.2);
+  EXPECT_NEAR(std::log2(backward_coarse / backward_fine), 1.0, 0.2);
 }
 
 TEST(StructureTimeIntegration, BackwardSchemeIsFirstOrderWithMovingBoundary) {
