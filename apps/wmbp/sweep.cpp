@@ -30,6 +30,10 @@ namespace fs = std::filesystem;
 constexpr const char* head_key = "operating_point.H_mmHg";
 /// Columns of every sweep table after the varied keys; further numeric summary entries follow.
 const std::vector<std::string> fixed_columns{"status", "exit_code", "flow_rate_l_min", "hydraulic_power_W", "wall_s"};
+/// Columns of a sweep with `sweep.reference`: the measured Q at the point's (H, f, stroke) and the
+/// relative error (Q − Q_measured) / Q_measured; empty where the reference has no such point.
+constexpr const char* reference_flow_column = "Q_reference_l_min";
+constexpr const char* reference_error_column = "Q_error_vs_reference";
 
 /// Everything a sweep needs, checked before anything runs.
 struct SweepPlan {
@@ -176,6 +180,7 @@ std::vector<std::string> table_columns(const SweepPlan& plan, const std::vector<
   std::vector<std::string> columns;
   for (const auto& variation : plan.variations) columns.push_back(variation.key);
   columns.insert(columns.end(), fixed_columns.begin(), fixed_columns.end());
+  if (plan.reference) columns.insert(columns.end(), {reference_flow_column, reference_error_column});
   for (const auto& result : results)
     if (result.summary.is_object())
       for (const auto& [key, value] : result.summary.items())
@@ -183,13 +188,33 @@ std::vector<std::string> table_columns(const SweepPlan& plan, const std::vector<
   return columns;
 }
 
-/// One point's row as JSON, a value (null: none) for every column.
-json point_record(const PointResult& result, const std::vector<std::string>& columns) {
+/// The reference's measured flow at a point's operating point (same f, stroke and H to 1e-9), if
+/// it has one.
+std::optional<double> reference_flow_at(const HqReference& reference, const PointResult& result) {
+  if (!result.summary.contains("operating_point")) return std::nullopt;
+  const json& point = result.summary["operating_point"];
+  const auto same = [](double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(std::abs(a), std::abs(b)); };
+  if (!same(point.value("f_Hz", 0.0), reference.frequency_Hz) || !same(point.value("stroke_mm", 0.0), reference.stroke_mm))
+    return std::nullopt;
+  for (std::size_t k = 0; k < reference.heads_mmHg.size(); ++k)
+    if (same(point.value("H_mmHg", 0.0), reference.heads_mmHg[k])) return reference.flows_l_min[k];
+  return std::nullopt;
+}
+
+/// One point's row as JSON, a value (null: none) for every column. With a reference, the measured
+/// flow at the point's operating point and the simulated flow's relative error against it.
+json point_record(const PointResult& result, const std::vector<std::string>& columns,
+                  const std::optional<HqReference>& reference) {
   json record = json::object();
   for (const auto& [key, value] : result.point->settings) record[key] = value;
   record["status"] = result.status();
   record["exit_code"] = result.exit ? json(result.exit->exit_code) : json(nullptr);
   record["wall_s"] = result.exit ? json(result.wall_s) : json(nullptr);
+  const std::optional<double> measured = reference ? reference_flow_at(*reference, result) : std::nullopt;
+  if (measured && result.ok() && result.summary.contains("flow_rate_l_min")) {
+    record[reference_flow_column] = *measured;
+    record[reference_error_column] = (result.summary["flow_rate_l_min"].get<double>() - *measured) / *measured;
+  }
   for (const auto& key : columns)
     if (!record.contains(key))
       record[key] = result.summary.contains(key) && result.summary[key].is_number() ? result.summary[key] : json(nullptr);
@@ -297,7 +322,7 @@ void write_outputs(const SweepPlan& plan, const std::vector<PointResult>& result
                    double wall_s) {
   const std::vector<std::string> columns = table_columns(plan, results);
   std::vector<json> records;
-  for (const auto& result : results) records.push_back(point_record(result, columns));
+  for (const auto& result : results) records.push_back(point_record(result, columns, plan.reference));
   io::write_csv(sweep_table(columns, records, true), plan.output / "sweep.csv");
   json summary = sweep_summary(plan, results, records, interrupted, jobs, wall_s);
   std::ofstream(plan.output / "summary.json") << summary.dump(2) << "\n";

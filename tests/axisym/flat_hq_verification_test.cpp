@@ -27,24 +27,24 @@ TEST(FlatHqVerification, CalibratedFlatDesignAgainstTheInVitroPoints) {
                                  " --vary operating_point.H_mmHg=50,55,60 --set output.fields_every=0 -o " + output.string(),
                              folder);
   ASSERT_EQ(result.exit_code, 0) << result.err << result.out;
-  std::map<int, double> flow_l_min;
+  // Q and its error against the in-vitro point at the same H, as the sweep table reports them.
+  std::map<int, double> flow_l_min, error;
   const auto sweep = nlohmann::json::parse(slurp(output / "summary.json"));
   for (const auto& point : sweep["points"]) {
     const auto run = nlohmann::json::parse(slurp(output / point["folder"].get<std::string>() / "summary.json"));
     const int head = int(std::lround(run["operating_point"]["H_mmHg"].get<double>()));
     flow_l_min[head] = run["flow_rate_l_min"].get<double>();
+    error[head] = point["Q_error_vs_reference"].get<double>();
     EXPECT_LT(std::abs(run["volume_balance"]["relative_imbalance"].get<double>()), 1e-3) << "H = " << head;
   }
   ASSERT_EQ(flow_l_min.size(), 3u);
   EXPECT_GT(flow_l_min[50], 0.0);
   EXPECT_GT(flow_l_min[50], flow_l_min[55]);
   EXPECT_GT(flow_l_min[55], flow_l_min[60]);
-  const auto error = [&](int head, double in_vitro) { return (flow_l_min[head] - in_vitro) / in_vitro; };
-  EXPECT_LT(std::abs(error(55, 1.091)), 0.15);
-  EXPECT_LT(std::abs(error(50, 1.834)), 0.20);
+  EXPECT_LT(std::abs(error[55]), 0.15);
+  EXPECT_LT(std::abs(error[50]), 0.20);
   std::printf("Q = %.3f / %.3f / %.3f l/min at H = 50 / 55 / 60 mmHg; against in vitro %+.1f %% / %+.1f %% / %+.1f %%\n",
-              flow_l_min[50], flow_l_min[55], flow_l_min[60], 100 * error(50, 1.834), 100 * error(55, 1.091),
-              100 * error(60, 0.352));
+              flow_l_min[50], flow_l_min[55], flow_l_min[60], 100 * error[50], 100 * error[55], 100 * error[60]);
 }
 
 }  // namespace

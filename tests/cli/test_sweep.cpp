@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <thread>
 
@@ -255,6 +256,9 @@ TEST(Sweep, HeadSweepOfThePumpDrawsItsHqCurveBesideTheInVitroReference) {
                 summary["flow_rate_l_min"].get<double>() / 60000.0 * summary["operating_point"]["H_mmHg"].get<double>() *
                     133.322387415,
                 1e-9 * std::abs(summary["hydraulic_power_W"].get<double>()) + 1e-15);
+    // The in-vitro points were measured at 1.06 mm, not 0.5: no comparison in the table.
+    EXPECT_EQ(rows[k].at("Q_reference_l_min"), "");
+    EXPECT_EQ(rows[k].at("Q_error_vs_reference"), "");
     EXPECT_EQ(std::stod(curve[k].at("H_mmHg")), summary["operating_point"]["H_mmHg"].get<double>());
     EXPECT_EQ(std::stod(curve[k].at("Q_l_min")), summary["flow_rate_l_min"].get<double>());
   }
@@ -272,6 +276,28 @@ TEST(Sweep, HeadSweepOfThePumpDrawsItsHqCurveBesideTheInVitroReference) {
   const std::string report = slurp(out / "report.html");
   EXPECT_NE(report.find("plots/hq.svg"), std::string::npos);
   EXPECT_NE(report.find("measured at f = 120 Hz, stroke 1.06 mm"), std::string::npos) << "the stroke differs: noted";
+}
+
+TEST(Sweep, TheTableComparesEachPointWithTheReferencePointAtItsOperatingPoint) {
+  // A reference measured at the points' f and stroke, with a point at H = 50 and none at H = 60.
+  const fs::path folder = scratch();
+  const fs::path reference = folder / "reference.yaml", out = folder / "sweep";
+  std::ofstream(reference) << "name: test-reference\nsource: made up for the test\n"
+                              "conditions: {frequency_Hz: 120, stroke_mm: 0.5}\n"
+                              "points:\n  - {H_mmHg: 50, Q_l_min: 0.25}\n  - {H_mmHg: 70, Q_l_min: 0.1}\n";
+  const Result sweep = wmbp("sweep " + source("data/cases/pump/flat-default.yaml") + " --set sweep.reference=" +
+                                reference.string() +
+                                " --set numerics.periods=1 --set numerics.steps_per_period=12 --set mesh.refinement=0.5"
+                                " --set operating_point.stroke_mm=0.5 --vary operating_point.H_mmHg=50,60 -o " + out.string(),
+                            folder);
+  ASSERT_EQ(sweep.exit_code, 0) << sweep.out << sweep.err;
+  const std::vector<Row> rows = read_csv(out / "sweep.csv");
+  ASSERT_EQ(rows.size(), 2u);
+  const double flow = std::stod(rows[0].at("flow_rate_l_min"));
+  EXPECT_EQ(std::stod(rows[0].at("Q_reference_l_min")), 0.25);
+  EXPECT_NEAR(std::stod(rows[0].at("Q_error_vs_reference")), (flow - 0.25) / 0.25, 1e-12 * std::abs(flow) / 0.25 + 1e-15);
+  EXPECT_EQ(rows[1].at("Q_reference_l_min"), "") << "no measured point at H = 60";
+  EXPECT_EQ(rows[1].at("Q_error_vs_reference"), "");
 }
 
 }  // namespace
