@@ -1,6 +1,7 @@
 #pragma once
 /// The case-file keys of `model: axisym` (the 2D axisymmetric pump) and their reading.
-///   design            file  the pump design (data/designs/*.yaml), relative to the case file
+///   design            file  the pump design (data/designs/*.yaml: dimensions, or `geometry:` a user
+///                           .geo/.msh, pump/user_section.hpp), relative to the case file
 ///   mesh.refinement   real  divides every background and membrane element size (>= 0.25, default 1)
 ///   mesh.pump_head_mm real  background element size in the pump head before the division (default 0.35)
 ///   mesh.membrane_cells_through_thickness  real  membrane size = local thickness / this (default 6)

@@ -7,6 +7,8 @@
 
 #include <fmt/format.h>
 
+#include <fstream>
+
 namespace wmbp::axisym {
 
 void write_mesh_files(const config::Case& input, const std::filesystem::path& output) {
@@ -23,11 +25,27 @@ void write_mesh_files(const config::Case& input, const std::filesystem::path& ou
   mesh::write_gmsh(background, output / "background.msh");
   mesh::write_gmsh(membrane, output / "membrane.msh");
   write_cross_section_svg(output / "cross-section.svg", section, &background);
+  // The cross-section as a user geometry, as geometry and as meshes: templates for a design's
+  // `geometry:` that give this section back.
+  {
+    std::ofstream geo(output / "cross-section.geo");
+    geo << cross_section_geo(section);
+    if (!geo) throw InputError({(output / "cross-section.geo").string(), 0}, "-o", "cannot write the geometry");
+  }
+  write_cross_section_msh(section, background, membrane, output / "cross-section.msh");
 
   constexpr double cm3 = 1e-6, mm = 1e-3;
   fmt::print("design {} ({})\n", section.design.file.string(), section.design.description);
-  fmt::print("background mesh: {} vertices, {} triangles (refinement {})\n", background.n_vertices(), background.n_cells(),
-             input.real("mesh.refinement"));
+  if (!section.design.geometry.empty())
+    fmt::print("geometry {} ({})\n", section.design.geometry.string(),
+               section.mesh_file.empty() ? "gmsh geometry, meshed with the case's mesh.* sizes"
+                                         : "meshes read as they are; the case's mesh.* keys do not apply");
+  if (section.mesh_file.empty())
+    fmt::print("background mesh: {} vertices, {} triangles (refinement {})\n", background.n_vertices(), background.n_cells(),
+               input.real("mesh.refinement"));
+  else
+    fmt::print("background mesh: {} vertices, {} triangles (from {})\n", background.n_vertices(), background.n_cells(),
+               section.mesh_file.filename().string());
   fmt::print("membrane mesh:   {} vertices, {} triangles\n", membrane.n_vertices(), membrane.n_cells());
   fmt::print("housing volume (cylinder inside the housing wall, stator included): {:.2f} cm^3\n", section.housing_volume / cm3);
   fmt::print("chamber volume (inside the fixed outline):                         {:.2f} cm^3\n", section.chamber_volume / cm3);
@@ -36,8 +54,9 @@ void write_mesh_files(const config::Case& input, const std::filesystem::path& ou
              section.holder_volume / cm3, section.ring_volume / cm3);
   fmt::print("gaps membrane-flange at the tip: upper {:.3f} mm, lower {:.3f} mm; at the rim: upper {:.3f} mm, lower {:.3f} mm\n",
              section.gaps.tip_upper / mm, section.gaps.tip_lower / mm, section.gaps.rim_upper / mm, section.gaps.rim_lower / mm);
-  fmt::print("wrote {}, {}, {}\n", (output / "background.msh").string(), (output / "membrane.msh").string(),
-             (output / "cross-section.svg").string());
+  fmt::print("wrote {}, {}, {}, {}, {}\n", (output / "background.msh").string(), (output / "membrane.msh").string(),
+             (output / "cross-section.svg").string(), (output / "cross-section.geo").string(),
+             (output / "cross-section.msh").string());
 }
 
 }  // namespace wmbp::axisym

@@ -2,7 +2,8 @@
 /// The meshes of the axisymmetric pump, made by gmsh from the cross-section's polygons (through the
 /// gmsh door, mesh/gmsh_mesh.hpp): the fixed background (r, z) mesh of the fluid outline that the
 /// moving membrane, holder and ring cut, and the membrane's own Lagrangian mesh. Linear triangles:
-/// the P2 nodes of the structure are made by its dof map. Lengths in metres.
+/// the P2 nodes of the structure are made by its dof map. Lengths in metres. A user's .msh
+/// geometry (pump/user_section.hpp) brings its own meshes, which are used as they are.
 #include "mesh/simplex_mesh.hpp"
 #include "pump/cross_section.hpp"
 
@@ -38,14 +39,26 @@ struct MembraneMeshSize {
 int facet_tag(pump::EdgeTag tag);
 
 /// Linear triangles of the fixed fluid outline; facet tags axis, inlet, outlet, wall, upper_flange,
-/// lower_flange; one cell region "fluid". Throws InputError if gmsh fails.
+/// lower_flange; one cell region "fluid". Throws InputError if gmsh fails. A section with a mesh
+/// file: its surface "fluid" as it is (`sizes` unused).
 mesh::SimplexMesh<2> background_mesh(const pump::CrossSection& section, const BackgroundMeshSize& sizes = {});
 
 /// Linear triangles of the membrane at rest; facet tags holder (the rim bonded to the holder) and
-/// membrane_surface; one cell region "membrane".
+/// membrane_surface; one cell region "membrane". A section with a mesh file: its surface "membrane".
 mesh::SimplexMesh<2> membrane_mesh(const pump::CrossSection& section, const MembraneMeshSize& sizes = {});
 
 /// The background element size wanted at a point [m] (the size field of background_mesh).
 double background_size_at(const pump::CrossSection& section, const BackgroundMeshSize& sizes, const Point<2>& x);
+
+/// The cross-section as gmsh .geo text with the physical groups of a user geometry
+/// (pump/user_section.hpp), in metres: read back as a design's geometry it gives the same section, and
+/// it is a template for users' own.
+std::string cross_section_geo(const pump::CrossSection& section);
+
+/// The meshes of a cross-section in one .msh file with the physical groups of a user geometry: the
+/// background as surface "fluid", the membrane as "membrane", the ring and the holder as "ring" and
+/// "holder_body". Read back as a design's geometry it gives the same meshes.
+void write_cross_section_msh(const pump::CrossSection& section, const mesh::SimplexMesh<2>& background,
+                             const mesh::SimplexMesh<2>& membrane, const std::filesystem::path& file);
 
 }  // namespace wmbp::axisym

@@ -31,6 +31,9 @@ using Clock = std::chrono::steady_clock;
 constexpr double to_l_min = 1.0 / units::l_per_min;
 constexpr double to_ml = 1.0 / units::ml;
 constexpr double to_mm = 1.0 / units::mm;
+/// Relative change of the mean outflow between the last two periods below which a run counts as
+/// settled (unsettled_flow_note).
+constexpr double settled_tolerance = 0.05;
 
 std::vector<std::string> timeseries_columns() {
   std::vector<std::string> columns{"t_ms", "Q_in_l_min", "Q_out_l_min", "holder_mm", "V_s_ml", "V_f_ml"};
@@ -87,6 +90,20 @@ json blood_damage_summary(std::span<const pump::BloodDamageSample<2>> samples, d
           {"membrane_von_mises_mean_MPa", 1e-6 * d.mean_von_mises_Pa}};
 }
 
+/// A note when the mean outflow of the last period differs from the one before by more than 5 % of
+/// its value: the run has not reached its periodic state (the flow from rest takes several periods,
+/// axisym/README.md), so the last period's Q is still a transient.
+std::optional<std::string> unsettled_flow_note(const json& flow_per_period) {
+  const std::size_t n = flow_per_period.size();
+  if (n < 2) return std::nullopt;
+  const double last = flow_per_period[n - 1].get<double>(), before = flow_per_period[n - 2].get<double>();
+  if (std::abs(last - before) <= settled_tolerance * std::abs(last)) return std::nullopt;
+  return fmt::format("The flow has not settled: Q = {:.3f} l/min over the last period, {:.3f} over the one before "
+                     "(more than {:.0f} % apart; flow_rate_per_period_l_min in summary.json). More periods "
+                     "(numerics.periods) give the periodic state.",
+                     last, before, 100 * settled_tolerance);
+}
+
 json pump_summary(std::span<const pump::PumpSample> samples, std::span<const pump::BloodDamageSample<2>> blood_damage,
                   const pump::CrossSection& section, const PumpCase& settings) {
   const pump::PeriodBalance balance = pump::last_period_balance(samples, settings.operating_point.period_s());
@@ -98,7 +115,10 @@ json pump_summary(std::span<const pump::PumpSample> samples, std::span<const pum
     max_contact_area = std::max(max_contact_area, s.contact_area_m2);
     steps_in_contact += s.contact_area_m2 > 0.0;
   }
+  std::vector<double> per_period = pump::mean_outlet_flow_per_period(samples, settings.operating_point.period_s());
+  for (double& q : per_period) q *= to_l_min;
   return {{"flow_rate_l_min", to_l_min * balance.mean_outlet_flow_m3_s},
+          {"flow_rate_per_period_l_min", per_period},
           {"inlet_flow_rate_l_min", to_l_min * balance.mean_inlet_flow_m3_s},
           {"hydraulic_power_W", balance.mean_outlet_flow_m3_s * settings.operating_point.head_Pa},
           {"last_period_s", {balance.start_s, balance.end_s}},
@@ -212,6 +232,7 @@ int run_pump(const config::Case& input, const std::filesystem::path& output_dire
              const Checkpointing& checkpointing) {
   // Everything that reads the case first: a bad case throws before anything is written.
   const pump::Design design = design_of(input);
+  const pump::CrossSection section = pump::cross_section(design);  // a user geometry's errors too
   const PumpCase settings = pump_case_from(input);
   const BackgroundMeshSize background_size = background_mesh_size_of(input);
   const MembraneMeshSize membrane_size = membrane_mesh_size_of(input);
@@ -225,7 +246,6 @@ int run_pump(const config::Case& input, const std::filesystem::path& output_dire
     input.write_used(used);
   }
   const auto start = Clock::now();
-  const pump::CrossSection section = pump::cross_section(design);
   const mesh::SimplexMesh<2> background = background_mesh(section, background_size);
   const mesh::SimplexMesh<2> membrane = membrane_mesh(section, membrane_size);
   fmt::print("{}: background mesh {} vertices, {} cells; membrane {} cells (P{})\n", input.name(), background.n_vertices(),
@@ -356,6 +376,8 @@ int run_pump(const config::Case& input, const std::filesystem::path& output_dire
                                        "`wmbp run --resume {}` goes on from its checkpoint.",
                                        progress.step, steps, 1e3 * pump.time(), output_directory.string()));
   if (!full_period) report.notes.push_back("Less than one period was simulated: no period metrics.");
+  if (full_period)
+    if (const auto unsettled = unsettled_flow_note(summary["flow_rate_per_period_l_min"])) report.notes.push_back(*unsettled);
   if (fields) report.links.push_back(PumpFieldOutput::collection_name.string());
   if (timeseries && !envelope.empty()) {
     report.links.insert(report.links.end(), {"timeseries.csv", "envelope.csv"});

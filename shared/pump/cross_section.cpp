@@ -2,6 +2,7 @@
 
 #include "levelset/shapes.hpp"
 #include "levelset/surface_distance.hpp"
+#include "pump/user_section.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -163,17 +164,38 @@ double TaggedPolygon::revolved_volume() const { return levelset::revolved_volume
 
 levelset::ClosedSurface<2> TaggedPolygon::surface() const { return levelset::closed_polygon(vertices); }
 
-double CrossSection::lower_flange_z(double r) const { return lower_flange_z_mm(design, r / mm) * mm; }
-
-double CrossSection::upper_flange_z(double r) const { return design.upper_flange.z_at(r / mm) * mm; }
+std::vector<Point<2>> rounded_box_polygon(const RoundedBox& box) {
+  const double c = box.corner_radius;
+  if (c <= 0.0) return box_polygon(box).vertices;
+  constexpr double pi = std::numbers::pi;
+  PolygonBuilder rounded({box.lower[0] + c, box.lower[1]});
+  rounded.line_to({box.upper[0] - c, box.lower[1]}, EdgeTag::wall);
+  rounded.arc_to({box.upper[0] - c, box.lower[1] + c}, 0.0, EdgeTag::wall);
+  rounded.line_to({box.upper[0], box.upper[1] - c}, EdgeTag::wall);
+  rounded.arc_to({box.upper[0] - c, box.upper[1] - c}, pi / 2.0, EdgeTag::wall);
+  rounded.line_to({box.lower[0] + c, box.upper[1]}, EdgeTag::wall);
+  rounded.arc_to({box.lower[0] + c, box.upper[1] - c}, pi, EdgeTag::wall);
+  rounded.line_to({box.lower[0], box.lower[1] + c}, EdgeTag::wall);
+  rounded.arc_to({box.lower[0] + c, box.lower[1] + c}, -pi / 2.0, EdgeTag::wall);
+  std::vector<Point<2>> vertices = rounded.close(EdgeTag::wall).vertices;
+  vertices.pop_back();  // the last arc ends at the start
+  return vertices;
+}
 
 CrossSection cross_section(const Design& design) {
+  if (!design.geometry.empty()) return user_cross_section(design);
   CrossSection section;
   section.design = design;
   section.outline = fluid_outline(design);
   section.membrane = membrane_polygon(design.membrane);
+  section.lower_flange_line = [design](double r) { return lower_flange_z_mm(design, r / mm) * mm; };
+  section.upper_flange_line = [flange = design.upper_flange](double r) { return flange.z_at(r / mm) * mm; };
+  section.membrane_thickness = [m = design.membrane](double r) {
+    return m.thickness_at(std::clamp(r * 1e3, m.inner_radius, m.outer_radius)) * 1e-3;
+  };
   const auto& ring = design.magnet_ring;
-  section.ring = {at(ring.inner_radius, ring.bottom_z), at(ring.outer_radius, ring.top_z), ring.corner_radius * mm};
+  section.ring_box = RoundedBox{at(ring.inner_radius, ring.bottom_z), at(ring.outer_radius, ring.top_z), ring.corner_radius * mm};
+  section.ring = rounded_box_polygon(*section.ring_box);
   const auto& h = design.holder;
   TaggedPolygon holder;
   if (h.shape == HolderShape::annulus) {
@@ -190,11 +212,22 @@ CrossSection cross_section(const Design& design) {
 
   section.chamber_volume = section.outline.revolved_volume();
   section.membrane_volume = section.membrane.revolved_volume();
-  section.ring_volume = revolved_volume(section.ring);
+  section.ring_volume = revolved_volume(*section.ring_box);
   section.holder_volume = holder.revolved_volume();
   section.fluid_volume = section.chamber_volume - section.membrane_volume - section.ring_volume - section.holder_volume;
   const double R = design.housing.inner_radius * mm;
   section.housing_volume = std::numbers::pi * R * R * (design.housing.top_z - design.lower_flange.outer_z) * mm;
+  section.figures = {.outlet_z = design.outlet.z * mm,
+                     .outlet_radius = design.outlet.radius * mm,
+                     .inlet_z = design.inlet.top_z * mm,
+                     .inlet_radius = design.inlet.radius * mm,
+                     .housing_radius = R,
+                     .housing_bottom_z = design.lower_flange.outer_z * mm,
+                     .housing_top_z = design.housing.top_z * mm,
+                     .stator_radius = design.stator.radius * mm,
+                     .stator_top_z = design.stator.top_z * mm,
+                     .pump_head_radius = std::max(h.inner_radius, m.outer_radius) * mm,
+                     .pump_head_top_z = section.upper_flange_z(design.stator.radius * mm)};
 
   const auto gap_above = [&](double r) { return section.upper_flange_z(r * mm) - (m.mid_z + m.thickness_at(r) / 2.0) * mm; };
   const auto gap_below = [&](double r) { return (m.mid_z - m.thickness_at(r) / 2.0) * mm - section.lower_flange_z(r * mm); };
@@ -203,7 +236,9 @@ CrossSection cross_section(const Design& design) {
 }
 
 levelset::LevelSetPtr<2> ring_level_set(const CrossSection& section) {
-  return std::make_shared<levelset::Box<2>>(section.ring.lower, section.ring.upper, section.ring.corner_radius);
+  if (section.ring_box)
+    return std::make_shared<levelset::Box<2>>(section.ring_box->lower, section.ring_box->upper, section.ring_box->corner_radius);
+  return std::make_shared<levelset::SurfaceDistance<2>>(levelset::closed_polygon(section.ring));
 }
 
 levelset::LevelSetPtr<2> holder_level_set(const CrossSection& section) {

@@ -2,12 +2,15 @@
 /// The (r, z) cross-section of a pump design in SI metres: the fixed fluid outline with a tag per
 /// edge, the membrane at rest, the rigid moving bodies (magnet ring, holder) and derived figures.
 /// Curved parts (the stator's rounded corners, the J holder's bend) are polylines, so that meshes of
-/// the polygons have exactly the polygons' areas.
+/// the polygons have exactly the polygons' areas. Made from a parametric design (cross_section) or
+/// from a user's gmsh file (pump/user_section.hpp, the same members derived from its polygons).
 #include "core/point.hpp"
 #include "levelset/level_set.hpp"
 #include "levelset/oriented_surface.hpp"
 #include "pump/design.hpp"
 
+#include <filesystem>
+#include <functional>
 #include <optional>
 #include <string_view>
 #include <vector>
@@ -56,6 +59,21 @@ struct FlangeGaps {
   double rim_lower = 0.0;
 };
 
+/// Radii and heights of the fixed outline that the mesh size zones and the picture are placed by [m].
+struct OutlineFigures {
+  double outlet_z = 0.0;        ///< the outlet boundary, the outline's lowest point
+  double outlet_radius = 0.0;
+  double inlet_z = 0.0;         ///< the inlet boundary, the outline's highest point
+  double inlet_radius = 0.0;
+  double housing_radius = 0.0;  ///< the housing wall, the outline's largest radius
+  double housing_bottom_z = 0.0;  ///< where the housing wall meets the lower flange
+  double housing_top_z = 0.0;   ///< the chamber's top, where the inlet channel begins
+  double stator_radius = 0.0;   ///< the stator's side, where the upper flange ends
+  double stator_top_z = 0.0;
+  double pump_head_radius = 0.0;  ///< the pump head's outer radius (membrane rim, or a holder wall beyond it)
+  double pump_head_top_z = 0.0;   ///< the upper flange at the stator's side
+};
+
 struct CrossSection {
   /// The fixed fluid domain: axis, outlet, lower flange (cone + flat), housing, top, inlet channel,
   /// inlet, axis above the stator, stator (rounded corners), upper flange. Tags: axis, inlet, outlet,
@@ -64,16 +82,29 @@ struct CrossSection {
   /// The membrane at rest (tapering thickness); the rim edge bonded to the holder is tagged holder,
   /// the rest membrane_surface.
   TaggedPolygon membrane;
-  /// The magnet ring's cross-section.
-  RoundedBox ring;
+  /// The magnet ring's cross-section (its rounded corners as polylines).
+  std::vector<Point<2>> ring;
+  /// The ring as a rounded rectangle, when it is one (every parametric design; a user's ring that is
+  /// an axis-aligned rectangle): its level set is then exact at the corners.
+  std::optional<RoundedBox> ring_box;
   /// The holder's cross-section (untagged edges: the holder is a rigid body cutting the fluid).
   std::vector<Point<2>> holder;
-  /// The holder as a rectangle, when its shape is the flat design's annulus.
+  /// The holder as a rectangle, when it is one (the flat design's annulus; a user's axis-aligned
+  /// rectangle).
   std::optional<RoundedBox> holder_box;
   MembraneReferencePoints membrane_points;
-  /// The lines of the flange cones (z as a function of r, the upper extended beyond the stator) [m].
-  double lower_flange_z(double r) const;
-  double upper_flange_z(double r) const;
+  /// The lines of the flanges, z as a function of r [m]: a parametric design's cones (the upper
+  /// extended beyond the stator), a user's flange polylines (pump/user_section.hpp).
+  double lower_flange_z(double r) const { return lower_flange_line(r); }
+  double upper_flange_z(double r) const { return upper_flange_line(r); }
+  std::function<double(double)> lower_flange_line;
+  std::function<double(double)> upper_flange_line;
+  /// The membrane's thickness at rest at radius r, clamped to its radial extent [m].
+  std::function<double(double)> membrane_thickness;
+  OutlineFigures figures;
+  /// A user's .msh file whose surfaces "fluid" and "membrane" are the meshes, used as they are;
+  /// empty: gmsh meshes the polygons (axisym/pump_meshes.hpp).
+  std::filesystem::path mesh_file;
 
   // Derived figures.
   double chamber_volume = 0.0;   ///< enclosed by the fixed outline (fluid and moving bodies) [m^3]
@@ -87,12 +118,18 @@ struct CrossSection {
   Design design;  ///< what it was made from [mm]
 };
 
-/// The cross-section of a design, in metres.
+/// The cross-section of a design, in metres: from its dimensions, or from its geometry file
+/// (user_cross_section). Throws InputError for a bad geometry file.
 CrossSection cross_section(const Design& design);
 
-/// The magnet ring as a level set (exact signed distance, negative inside).
+/// The polyline of a rounded rectangle, counter-clockwise from its lower left corner, the corners'
+/// arcs as in the outline's [m].
+std::vector<Point<2>> rounded_box_polygon(const RoundedBox& box);
+
+/// The magnet ring as a level set (exact signed distance, negative inside): a Box for a rounded
+/// rectangle, else a SurfaceDistance of its polygon.
 levelset::LevelSetPtr<2> ring_level_set(const CrossSection& section);
-/// The holder as a level set: a Box for the annulus, a SurfaceDistance of its polygon for the J wall.
+/// The holder as a level set: a Box for the annulus, a SurfaceDistance of its polygon otherwise (J wall).
 levelset::LevelSetPtr<2> holder_level_set(const CrossSection& section);
 
 }  // namespace wmbp::pump

@@ -14,6 +14,7 @@ namespace {
 using config::Range;
 using config::YamlInput;
 
+/// The sections of a parametric design; a design with `geometry:` has only description and geometry.
 const std::vector<std::string> sections{"description", "outlet",  "lower_flange", "upper_flange", "housing", "inlet",
                                         "stator",      "magnet_ring", "membrane",  "holder"};
 
@@ -26,9 +27,15 @@ class DesignReader {
   Design read() {
     const YAML::Node& root = input_.root();
     input_.expect_map(root, "");
-    input_.expect_keys(root, "", sections);
     Design d;
     d.file = input_.path();
+    if (root["geometry"]) {
+      input_.expect_keys(root, "", {"description", "geometry"});
+      d.description = input_.text(root, "", "description", std::string());
+      d.geometry = geometry_file(root["geometry"]);
+      return d;
+    }
+    input_.expect_keys(root, "", sections);
     d.description = input_.text(root, "", "description", std::string());
     {
       const auto s = section("outlet", {"radius", "z"});
@@ -92,6 +99,26 @@ class DesignReader {
     input_.expect_map(node, name);
     input_.expect_keys(node, name, keys);
     return node;
+  }
+
+  /// The `geometry:` file, relative to the design file: a gmsh .geo or .msh that exists.
+  std::filesystem::path geometry_file(const YAML::Node& node) const {
+    const std::string name = input_.text(input_.root(), "", "geometry");
+    const std::filesystem::path file = input_.path().parent_path() / name;
+    const std::string extension = file.extension().string();
+    if (extension == ".stl" || extension == ".STL")
+      throw InputError(input_.where(node), "geometry",
+                       "an STL file is a 3D surface; the axisymmetric model needs the (r, z) cross-section (STL "
+                       "geometry belongs to the 3D solvers, issue 7)",
+                       "a gmsh .geo or .msh file of the cross-section");
+    if (extension != ".geo" && extension != ".msh")
+      throw InputError(input_.where(node), "geometry", fmt::format("'{}' is neither a .geo nor a .msh file", name),
+                       "a gmsh .geo or .msh file of the cross-section");
+    std::error_code error;
+    if (!std::filesystem::is_regular_file(file, error))
+      throw InputError(input_.where(node), "geometry", fmt::format("file not found: {}", file.string()),
+                       "a .geo or .msh file, relative to the design file");
+    return file;
   }
 
   double real(const YAML::Node& map, std::string_view section, std::string_view key, const Range& range) const {

@@ -3,6 +3,10 @@
 /// design YAML (data/designs/*.yaml). Lengths in millimetres exactly as written in the file, z up,
 /// the outlet boundary at the bottom; cross_section() turns them into SI geometry.
 ///
+/// Or the cross-section comes from a file of the user's (`geometry: my-pump.geo`, a gmsh .geo or
+/// .msh with the physical groups of pump/user_section.hpp); then only file, description and
+/// geometry are set.
+///
 /// Parts (see data/designs/README.md): outlet channel, lower flange (cone + flat part), upper
 /// flange (the stator's conical lower face), housing, inlet channel, stator, magnet ring, wave
 /// membrane (tapering thickness), holder (an annulus at the rim, or the J-shape wall).
@@ -101,6 +105,9 @@ struct Holder {
 struct Design {
   std::filesystem::path file;  ///< the design file it was read from
   std::string description;
+  /// A user's cross-section file (.geo or .msh, absolute or relative to the working directory);
+  /// empty for a parametric design, whose dimensions follow.
+  std::filesystem::path geometry;
   Outlet outlet;
   LowerFlange lower_flange;
   UpperFlange upper_flange;
@@ -114,7 +121,9 @@ struct Design {
 
 /// Reads and checks a design file. Throws InputError naming file, line, key and what is allowed for
 /// a missing, unknown or out-of-range key, and for dimensions that are valid alone but do not make a
-/// pump together (a membrane crossing a flange, a ring touching the stator, ...).
+/// pump together (a membrane crossing a flange, a ring touching the stator, ...). A design with
+/// `geometry:` has no other keys but `description`; its file must exist and be a .geo or .msh (an
+/// STL is refused: a 3D surface, for the 3D solvers).
 Design load_design(const std::filesystem::path& file);
 
 }  // namespace wmbp::pump

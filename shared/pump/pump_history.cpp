@@ -33,6 +33,19 @@ PeriodBalance last_period_balance(std::span<const PumpSample> samples, double pe
   return balance;
 }
 
+std::vector<double> mean_outlet_flow_per_period(std::span<const PumpSample> samples, double period_s) {
+  std::vector<double> means;
+  if (samples.empty()) return means;
+  const double start = samples.front().time_s;
+  std::size_t end = 0;  // the sample closing the period under way
+  for (int k = 1;; ++k) {
+    const double period_end = start + k * period_s;
+    while (end < samples.size() && samples[end].time_s < period_end - 1e-9 * period_s) ++end;
+    if (end == samples.size()) return means;
+    means.push_back(last_period_balance(samples.first(end + 1), period_s).mean_outlet_flow_m3_s);
+  }
+}
+
 void MembraneEnvelope::record(std::span<const double> displacement_m) {
   if (!started_) return;
   if (displacement_m.size() != lower_.size())

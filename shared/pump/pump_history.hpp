@@ -43,6 +43,11 @@ struct PeriodBalance {
 /// the run). Throws std::invalid_argument if the samples span less than one period.
 PeriodBalance last_period_balance(std::span<const PumpSample> samples, double period_s);
 
+/// The trapezoidal mean outflow (thesis Eq. 4.1) of every full period [kT, (k+1)T] from the first
+/// sample on [m^3/s]: how the flow settles from the start of a run to its periodic state. Empty if
+/// the samples span less than one period.
+std::vector<double> mean_outlet_flow_per_period(std::span<const PumpSample> samples, double period_s);
+
 /// Minimum and maximum of the axial displacement of points along the membrane over a time window
 /// (the membrane envelope of thesis Fig. 4.9).
 class MembraneEnvelope {

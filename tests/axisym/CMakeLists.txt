@@ -5,6 +5,8 @@ wmbp_add_test(axisym_mesh_cli_test SOURCES mesh_cli_test.cpp)
 # The CLI test drives the wmbp executable.
 add_dependencies(axisym_mesh_cli_test wmbp)
 wmbp_add_test(axisym_pump_run_test SOURCES pump_run_test.cpp LIBS wmbp_axisym)
+# A user's .msh and .geo geometry against the parametric flat design (two short runs, ~1 min).
+wmbp_add_test(axisym_user_geometry_test SOURCES user_geometry_test.cpp LIBS wmbp_axisym)
 # The fields for ParaView carry the solver's own values (inlet flux, no slip, axis, holder motion).
 wmbp_add_test(axisym_pump_fields_test SOURCES pump_fields_test.cpp LIBS wmbp_axisym)
 wmbp_add_test(axisym_pump_cli_test SOURCES pump_cli_test.cpp LIBS nlohmann_json::nlohmann_json)

@@ -8,6 +8,8 @@
 //   - with contact off at a 3 mm stroke (the holder alone moves 1.5 mm, beyond the 1.36 mm gap at the
 //     membrane tip) the membrane crosses a flange: exit 3, the diagnostic names the wall, and the
 //     time series up to the failure is kept, as is a fields.pvd listing the levels written before it;
+//   - the mean outflow of every period is in summary.json, the last one being the run's Q, and a note
+//     says when the last two differ by more than 5 % (two coarse periods from rest);
 //   - a bad value exits 2 before anything is written.
 #include "../cli/cli_harness.hpp"
 
@@ -44,6 +46,24 @@ std::vector<PvdDataSet> pvd_datasets(const fs::path& pvd) {
 int rows(const fs::path& csv) {
   const std::string text = slurp(csv);
   return int(std::count(text.begin(), text.end(), '\n')) - 1;  // without the header
+}
+
+TEST(PumpRun, ReportsTheFlowOfEveryPeriodAndWhetherItHasSettled) {
+  // Two coarse periods from rest (12 steps each): the per-period flows, the last of which is the
+  // run's Q, and the note on settling exactly when the two differ by more than 5 %.
+  const fs::path folder = scratch(), output = folder / "out";
+  const Result result = wmbp("run " + source("data/cases/pump/flat-default.yaml") +
+                                 " --set mesh.refinement=0.5 --set numerics.periods=2 --set numerics.steps_per_period=12"
+                                 " --set operating_point.stroke_mm=0.5 --set output.fields_every=0 -o " + output.string(),
+                             folder);
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const auto summary = nlohmann::json::parse(slurp(output / "summary.json"));
+  const auto& per_period = summary["flow_rate_per_period_l_min"];
+  ASSERT_EQ(per_period.size(), 2u);
+  const double last = per_period[1].get<double>(), before = per_period[0].get<double>();
+  EXPECT_EQ(last, summary["flow_rate_l_min"].get<double>());
+  const bool settled = std::abs(last - before) <= 0.05 * std::abs(last);
+  EXPECT_EQ(result.out.find("The flow has not settled") == std::string::npos, settled) << result.out;
 }
 
 TEST(PumpRun, WritesTheMetricsOfOnePeriod) {

@@ -99,8 +99,8 @@ TEST_P(BackgroundMesh, SizesFollowTheZones) {
   // Between the membrane and the flanges, in the clearance and in the inlet channel: gmsh's edges stay
   // within 1.5 times the size asked for.
   EXPECT_LT(largest_in(Point<2>(8e-3, 12e-3), Point<2>(18e-3, 13e-3)), 1.5 * sizes.pump_head);
-  EXPECT_LT(largest_in(Point<2>(d.stator.radius * 1e-3, section.ring.lower[1]),
-                       Point<2>(section.ring.lower[0], section.ring.upper[1])), 1.5 * sizes.ring_gap);
+  EXPECT_LT(largest_in(Point<2>(d.stator.radius * 1e-3, section.ring_box->lower[1]),
+                       Point<2>(section.ring_box->lower[0], section.ring_box->upper[1])), 1.5 * sizes.ring_gap);
   EXPECT_GT(largest_in(Point<2>(0, (d.housing.top_z + 2) * 1e-3), Point<2>(1, 1)), 0.5 * sizes.inlet);
 }
 

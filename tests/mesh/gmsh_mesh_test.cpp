@@ -1,5 +1,7 @@
 // The gmsh door: meshes from .geo text and files, physical groups as tags, size controls, and
-// InputError for files that cannot be read.
+// InputError for files that cannot be read; several overlapping meshes in one file read back region
+// by region; the boundaries of physical groups from a geometry (sampled arcs: the inscribed polygon's
+// perimeter) and from a mesh (its boundary facets).
 #include "core/errors.hpp"
 #include "mesh/gmsh_mesh.hpp"
 #include "mesh_measures.hpp"
@@ -195,6 +197,65 @@ TEST(MeshGmsh, MalformedGeoTextIsInputError) {
 TEST(MeshGmsh, RejectsQuadrilateralsAndSecondOrderElements) {
   EXPECT_THROW(mesh_from_geo<2>(disc_geo(0.3, "Recombine Surface{1};")), InputError);
   EXPECT_THROW(mesh_from_geo<2>(disc_geo(0.3, "Mesh.ElementOrder = 2;")), InputError);
+}
+
+const std::string unit_square_geo = R"(
+Point(1) = {0, 0, 0, 0.25}; Point(2) = {1, 0, 0, 0.25}; Point(3) = {1, 1, 0, 0.25}; Point(4) = {0, 1, 0, 0.25};
+Line(1) = {1, 2}; Line(2) = {2, 3}; Line(3) = {3, 4}; Line(4) = {4, 1};
+Curve Loop(1) = {1, 2, 3, 4}; Plane Surface(1) = {1};
+Physical Curve("edge") = {1, 2, 3, 4};
+Physical Surface("tissue") = {1};
+)";
+
+TEST(MeshGmsh, OverlappingMeshesInOneFileReadBackRegionByRegion) {
+  // The disc and the square share tag and region number 1: in one file the square's groups take the
+  // next free numbers, and each region comes back with only its own facets and names.
+  const auto disc = mesh_from_geo<2>(disc_geo(0.2));
+  const auto square = mesh_from_geo<2>(unit_square_geo);
+  const auto file = write_temporary("two.msh", "");
+  write_gmsh<2>({&disc, &square}, file);
+  const auto disc_again = read_gmsh_region<2>(file, "blood");
+  const auto square_again = read_gmsh_region<2>(file, "tissue");
+  for (const auto& [read, written] : {std::pair{&disc_again, &disc}, std::pair{&square_again, &square}}) {
+    EXPECT_EQ(read->n_vertices(), written->n_vertices());
+    EXPECT_EQ(read->n_cells(), written->n_cells());
+    EXPECT_NEAR(total_measure(*read), total_measure(*written), 1e-14);
+    EXPECT_EQ(read->facet_tag_names().entries().size(), 1u);
+  }
+  EXPECT_NEAR(tagged_measure(disc_again, "wall"), tagged_measure(disc, "wall"), 1e-14);
+  EXPECT_NEAR(tagged_measure(square_again, "edge"), 4.0, 1e-14);
+  EXPECT_FALSE(disc_again.facet_tag_names().find("edge"));
+  expect_input_error_naming(file.string(), [&] { read_gmsh_region<2>(file, "bone"); });
+  std::filesystem::remove(file);
+}
+
+TEST(MeshGmsh, PhysicalBoundariesOfAGeometryAndOfAMesh) {
+  // The unit disc's four arcs sampled in 32 pieces each: the inscribed 128-gon, perimeter
+  // 2 n sin(π/n); the surface's boundary is the same curves.
+  const auto geo = write_temporary("disc.geo", disc_geo(0.2));
+  const auto length = [](const std::vector<Segment2>& segments) {
+    double sum = 0.0;
+    for (const auto& s : segments) sum += (s[1] - s[0]).norm();
+    return sum;
+  };
+  const auto from_geometry = physical_boundaries(geo);
+  ASSERT_EQ(from_geometry.count("wall"), 1u);
+  EXPECT_EQ(from_geometry.at("wall").dimension, 1);
+  EXPECT_EQ(from_geometry.at("wall").segments.size(), 128u);
+  const double n = 128.0, pi = std::numbers::pi;
+  EXPECT_NEAR(length(from_geometry.at("wall").segments), 2.0 * n * std::sin(pi / n), 1e-14);
+  EXPECT_EQ(from_geometry.at("blood").dimension, 2);
+  EXPECT_NEAR(length(from_geometry.at("blood").segments), 2.0 * n * std::sin(pi / n), 1e-14);
+  // A mesh's groups: the wall's facets, and the triangles' boundary edges for the surface.
+  const auto mesh = mesh_from_geo<2>(disc_geo(0.2));
+  const auto msh = write_temporary("disc.msh", "");
+  write_gmsh(mesh, msh);
+  const auto from_mesh = physical_boundaries(msh);
+  EXPECT_EQ(from_mesh.at("wall").segments.size(), mesh.facets_with_tag("wall").size());
+  EXPECT_NEAR(length(from_mesh.at("wall").segments), tagged_measure(mesh, "wall"), 1e-14);
+  EXPECT_NEAR(length(from_mesh.at("blood").segments), tagged_measure(mesh, "wall"), 1e-14);
+  std::filesystem::remove(geo);
+  std::filesystem::remove(msh);
 }
 
 TEST(MeshGmsh, ThreeDimensionalFileReadAsTwoDimensionalIsInputError) {

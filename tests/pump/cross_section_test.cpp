@@ -140,7 +140,7 @@ TEST(CrossSection, JHolderIsBondedToTheRimAndRisesToTheRing) {
   // The wall's top is the ring's lower face.
   double top = 0.0;
   for (const auto& p : section.holder) top = std::max(top, p[1]);
-  EXPECT_DOUBLE_EQ(top, section.ring.lower[1]);
+  EXPECT_DOUBLE_EQ(top, section.ring_box->lower[1]);
   // Area, the polyline's of the arcs aside, within 1 %: the outer arc's quarter disc (radius 1.5
   // about (22, z_c), z_c = rim bottom 12.125 + 1.5), the wall 1 x (32 - z_c) above it, the foot's
   // strip 22 <= r <= 22.5 from z_c to the rim top 15.875, and the fillet's 0.5² (1 - π/4).

@@ -56,6 +56,20 @@ TEST(PumpHistory, RectangleRuleVolumesCarryTheHalfStepLag) {
   EXPECT_NEAR(balance.imbalance_m3(), -balance.inlet_volume_m3, 1e-18);
 }
 
+TEST(PumpHistory, FlowPerPeriodFollowsASettlingMean) {
+  // Q(t) = Q0 + s t + A sin(2 pi t / T): the mean over [kT, (k+1)T] is Q0 + s (k + 1/2) T, exactly by
+  // the trapezoidal rule (linear part and periodic part); a last partial period is not counted.
+  const double period = 1.0 / 120.0, mean = 3e-5, slope = 1e-3, amplitude = 2e-4;
+  const auto settling = [&](double t) { return mean + slope * t + amplitude * std::sin(2 * pi * t / period + 0.3); };
+  std::vector<PumpSample> samples = sampled(period, 42, 4, settling, settling);
+  samples.push_back({.time_s = samples.back().time_s + period / 42});
+  const std::vector<double> means = mean_outlet_flow_per_period(samples, period);
+  ASSERT_EQ(means.size(), 4u);
+  for (std::size_t k = 0; k < means.size(); ++k)
+    EXPECT_NEAR(means[k], mean + slope * (k + 0.5) * period, 1e-12 * amplitude) << "period " << k + 1;
+  EXPECT_TRUE(mean_outlet_flow_per_period(std::span(samples).first(20), period).empty());
+}
+
 TEST(PumpHistory, RejectsLessThanOnePeriod) {
   const auto samples = sampled(0.02, 10, 1, [](double) { return 0.0; }, [](double) { return 0.0; });
   EXPECT_THROW(last_period_balance(std::span(samples).first(5), 0.02), std::invalid_argument);
