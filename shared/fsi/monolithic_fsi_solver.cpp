@@ -161,7 +161,8 @@ physics::LinearSystem MonolithicFsiSolver<dim, Coords>::monolithic_system(const 
   physics::LinearSystem system{flow.matrix, std::move(terms.rhs)};
   system.rhs.head(n_flow) += flow.rhs;
   system.rhs.tail(structure_->n_dofs()) += structure::step_load(matrices, form);
-  if (contact_) {
+  if (contact_ && contact_->parameters().penalty > 0.0) {
+    // (Penalty 0: no contact force, only the crossing check after the solve.)
     // The active contact boundary of d^n, explicit as the geometry (thesis §3.4.3), joined by where
     // the structure is headed (d^n + dt v^n): a membrane tip moving faster than eps_c per step
     // would otherwise cross the wall before its penalty is ever switched on.

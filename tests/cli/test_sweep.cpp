@@ -231,15 +231,19 @@ TEST(Sweep, InterruptStopsTheRunningPointsAndKeepsTheFinishedOnes) {
   EXPECT_EQ(read_json(out / "summary.json")["status"], "interrupted");
 }
 
+/// The flat pump at H = 50 and 60 mmHg, one period of 12 steps on meshes twice as coarse, at a small
+/// stroke (a few seconds a point): the H-Q data path end to end, not the pump's performance.
+Result quick_pump_head_sweep(const std::string& options, const fs::path& out, const fs::path& folder) {
+  return wmbp("sweep " + source("data/cases/pump/flat-default.yaml") + options +
+                  " --set numerics.periods=1 --set numerics.steps_per_period=12 --set mesh.refinement=0.5"
+                  " --set operating_point.stroke_mm=0.5 --vary operating_point.H_mmHg=50,60 -o " + out.string(),
+              folder);
+}
+
 TEST(Sweep, HeadSweepOfThePumpDrawsItsHqCurveBesideTheInVitroReference) {
-  // One period of 12 steps on meshes twice as coarse, at a small stroke (a few seconds a point): the
-  // H-Q data path end to end, not the pump's performance.
   const fs::path folder = scratch();
   const fs::path out = folder / "sweep";
-  const Result sweep = wmbp("sweep " + source("data/cases/pump/flat-default.yaml") +
-                                " --set numerics.periods=1 --set numerics.steps_per_period=12 --set mesh.refinement=0.5"
-                                " --set operating_point.stroke_mm=0.5 --vary operating_point.H_mmHg=50,60 -o " + out.string(),
-                            folder);
+  const Result sweep = quick_pump_head_sweep("", out, folder);
   ASSERT_EQ(sweep.exit_code, 0) << sweep.out << sweep.err;
 
   const std::vector<Row> rows = read_csv(out / "sweep.csv");
@@ -285,11 +289,7 @@ TEST(Sweep, TheTableComparesEachPointWithTheReferencePointAtItsOperatingPoint) {
   std::ofstream(reference) << "name: test-reference\nsource: made up for the test\n"
                               "conditions: {frequency_Hz: 120, stroke_mm: 0.5}\n"
                               "points:\n  - {H_mmHg: 50, Q_l_min: 0.25}\n  - {H_mmHg: 70, Q_l_min: 0.1}\n";
-  const Result sweep = wmbp("sweep " + source("data/cases/pump/flat-default.yaml") + " --set sweep.reference=" +
-                                reference.string() +
-                                " --set numerics.periods=1 --set numerics.steps_per_period=12 --set mesh.refinement=0.5"
-                                " --set operating_point.stroke_mm=0.5 --vary operating_point.H_mmHg=50,60 -o " + out.string(),
-                            folder);
+  const Result sweep = quick_pump_head_sweep(" --set sweep.reference=" + reference.string(), out, folder);
   ASSERT_EQ(sweep.exit_code, 0) << sweep.out << sweep.err;
   const std::vector<Row> rows = read_csv(out / "sweep.csv");
   ASSERT_EQ(rows.size(), 2u);
