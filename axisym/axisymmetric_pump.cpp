@@ -32,9 +32,7 @@ double flange_mesh_size(const mesh::SimplexMesh<2>& background, double rim_radiu
 
 std::shared_ptr<levelset::MovingBody<2>> moving_with_holder(levelset::LevelSetPtr<2> body,
                                                             const pump::HolderMotion& motion) {
-  return std::make_shared<levelset::MovingBody<2>>(
-      std::move(body), levelset::translation_motion<2>([motion](double t) { return Vector<2>(0.0, motion.displacement(t)); },
-                                                       [motion](double t) { return Vector<2>(0.0, motion.velocity(t)); }));
+  return std::make_shared<levelset::MovingBody<2>>(std::move(body), levelset::axial_stroke_motion<2>(motion));
 }
 
 physics::UnsteadyFlowProblem<2> flow_problem(const PumpCase& settings) {
