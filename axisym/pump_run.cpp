@@ -377,7 +377,8 @@ int run_pump(const config::Case& input, const std::filesystem::path& output_dire
                                        progress.step, steps, 1e3 * pump.time(), output_directory.string()));
   if (!full_period) report.notes.push_back("Less than one period was simulated: no period metrics.");
   if (full_period)
-    if (const auto unsettled = unsettled_flow_note(summary["flow_rate_per_period_l_min"])) report.notes.push_back(*unsettled);
+    if (const auto unsettled = unsettled_flow_note(summary["flow_rate_per_period_l_min"]))
+      report.notes.push_back(*unsettled);
   if (fields) report.links.push_back(PumpFieldOutput::collection_name.string());
   if (timeseries && !envelope.empty()) {
     report.links.insert(report.links.end(), {"timeseries.csv", "envelope.csv"});

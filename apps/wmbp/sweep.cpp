@@ -194,7 +194,8 @@ std::optional<double> reference_flow_at(const HqReference& reference, const Poin
   if (!result.summary.contains("operating_point")) return std::nullopt;
   const json& point = result.summary["operating_point"];
   const auto same = [](double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(std::abs(a), std::abs(b)); };
-  if (!same(point.value("f_Hz", 0.0), reference.frequency_Hz) || !same(point.value("stroke_mm", 0.0), reference.stroke_mm))
+  if (!same(point.value("f_Hz", 0.0), reference.frequency_Hz) ||
+      !same(point.value("stroke_mm", 0.0), reference.stroke_mm))
     return std::nullopt;
   for (std::size_t k = 0; k < reference.heads_mmHg.size(); ++k)
     if (same(point.value("H_mmHg", 0.0), reference.heads_mmHg[k])) return reference.flows_l_min[k];

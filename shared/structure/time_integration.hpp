@@ -1,8 +1,8 @@
 #pragma once
 /// Time integration of the semi-discrete structure  M d'' + C d' + K d = 0  with prescribed motion on
 /// the constrained dofs (thesis Eq. 3.2c, 3.29; C = tau K of a Kelvin–Voigt material, 0 in the
-/// thesis; the formulas below are written for C = 0, StepForm adds C). Each scheme factorises its effective matrix once, at
-/// the first step(), so a time step is one back substitution.
+/// thesis; the formulas below are written for C = 0, StepForm adds C). Each scheme factorises its
+/// effective matrix once, at the first step(), so a time step is one back substitution.
 ///
 /// NewmarkScheme, average acceleration (beta = 1/4, gamma = 1/2):
 ///   (M / (beta dt^2) + K) d^{n+1} = M (d^n / (beta dt^2) + v^n / (beta dt) + (1/(2 beta) - 1) a^n),
