@@ -63,16 +63,6 @@ std::string polygon_geo(const pump::TaggedPolygon& polygon, const std::string& r
   return geo.text();
 }
 
-/// The smallest axis-aligned box around a polygon.
-std::pair<Point<2>, Point<2>> bounding_box(const std::vector<Point<2>>& polygon) {
-  Point<2> lower = polygon.front(), upper = lower;
-  for (const auto& p : polygon) {
-    lower = lower.cwiseMin(p);
-    upper = upper.cwiseMax(p);
-  }
-  return {lower, upper};
-}
-
 }  // namespace
 
 int facet_tag(pump::EdgeTag tag) { return static_cast<int>(tag) + 1; }
@@ -86,20 +76,19 @@ double background_size_at(const pump::CrossSection& section, const BackgroundMes
   const Point<2> head_lower(0.0, section.lower_flange_z(head_outer));
   const Point<2> head_upper(head_outer + margin, f.pump_head_top_z + margin);
   // The clearance between stator and ring over the ring's stroke.
-  const auto [ring_lower, ring_upper] =
-      section.ring_box ? std::pair{section.ring_box->lower, section.ring_box->upper} : bounding_box(section.ring);
-  const Point<2> gap_lower(f.stator_radius, ring_lower[1] - margin);
-  const Point<2> gap_upper(ring_lower[0], ring_upper[1] + margin);
+  const pump::RoundedBox ring = section.ring_box ? *section.ring_box : pump::bounding_box(section.ring);
+  const Point<2> gap_lower(f.stator_radius, ring.lower[1] - margin);
+  const Point<2> gap_upper(ring.lower[0], ring.upper[1] + margin);
   // The moving bodies' neighbourhood: ring and holder, grown by the stroke.
-  const auto [holder_lower, holder_upper] = bounding_box(section.holder);
+  const pump::RoundedBox holder = pump::bounding_box(section.holder);
   const Vector<2> grow = Vector<2>::Constant(margin);
 
   const double base = x[1] > f.housing_top_z ? sizes.inlet : sizes.chamber;
   const auto graded = [&](double size, double distance) { return size + sizes.grading * distance; };
   const double size = std::min({base, graded(sizes.pump_head, distance_to_box(x, head_lower, head_upper)),
                                 graded(sizes.ring_gap, distance_to_box(x, gap_lower, gap_upper)),
-                                graded(sizes.bodies, distance_to_box(x, ring_lower - grow, ring_upper + grow)),
-                                graded(sizes.bodies, distance_to_box(x, holder_lower - grow, holder_upper + grow))});
+                                graded(sizes.bodies, distance_to_box(x, ring.lower - grow, ring.upper + grow)),
+                                graded(sizes.bodies, distance_to_box(x, holder.lower - grow, holder.upper + grow))});
   return size / sizes.refinement;
 }
 

@@ -164,6 +164,15 @@ double TaggedPolygon::revolved_volume() const { return levelset::revolved_volume
 
 levelset::ClosedSurface<2> TaggedPolygon::surface() const { return levelset::closed_polygon(vertices); }
 
+RoundedBox bounding_box(const std::vector<Point<2>>& polygon) {
+  RoundedBox box{polygon.front(), polygon.front(), 0.0};
+  for (const auto& p : polygon) {
+    box.lower = box.lower.cwiseMin(p);
+    box.upper = box.upper.cwiseMax(p);
+  }
+  return box;
+}
+
 std::vector<Point<2>> rounded_box_polygon(const RoundedBox& box) {
   const double c = box.corner_radius;
   if (c <= 0.0) return box_polygon(box).vertices;

@@ -125,6 +125,8 @@ CrossSection cross_section(const Design& design);
 /// The polyline of a rounded rectangle, counter-clockwise from its lower left corner, the corners'
 /// arcs as in the outline's [m].
 std::vector<Point<2>> rounded_box_polygon(const RoundedBox& box);
+/// The smallest axis-aligned box around a polygon (corner radius 0) [m].
+RoundedBox bounding_box(const std::vector<Point<2>>& polygon);
 
 /// The magnet ring as a level set (exact signed distance, negative inside): a Box for a rounded
 /// rectangle, else a SurfaceDistance of its polygon.

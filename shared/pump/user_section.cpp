@@ -230,12 +230,7 @@ std::optional<RoundedBox> as_box(const std::vector<Point<2>>& polygon) {
     const Point<2>& b = polygon[(k + 1) % 4];
     if (a[0] != b[0] && a[1] != b[1]) return std::nullopt;
   }
-  RoundedBox box{polygon[0], polygon[0], 0.0};
-  for (const auto& p : polygon) {
-    box.lower = box.lower.cwiseMin(p);
-    box.upper = box.upper.cwiseMax(p);
-  }
-  return box;
+  return bounding_box(polygon);
 }
 
 double revolved_volume(const std::vector<Point<2>>& polygon) {
