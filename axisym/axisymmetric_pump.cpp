@@ -83,7 +83,9 @@ AxisymmetricPump::AxisymmetricPump(const pump::CrossSection& section, const mesh
       fsi::FsiSettings{.time_step_s = settings.time_step_s(),
                        .fluid_scheme = settings.numerics.fluid_scheme,
                        .structure_scheme = settings.numerics.structure_scheme,
-                       .geometry = settings.numerics.geometry},
+                       .geometry = settings.numerics.geometry,
+                       .convection = settings.numerics.convection,
+                       .nonlinear = settings.numerics.nonlinear},
       contact_.get());
   solver_->initialise(0.0);
 

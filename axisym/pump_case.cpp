@@ -56,6 +56,12 @@ void declare_pump_keys(config::Schema& schema) {
        .choices = {"midpoint", "last_level"},
        .doc = "fluid cut by the membrane at the predicted midpoint of each step (mass balance O(dt^2)) or at the "
               "last time level (the thesis, O(dt))"});
+  add({.path = "numerics.convection", .type = ValueType::choice, .default_value = std::string("semi_implicit"),
+       .choices = {"semi_implicit", "newton", "picard"},
+       .doc = "convection in each step: extrapolated from the last levels, one linear system (the thesis), or "
+              "implicit by Newton or Picard iterations inside the monolithic step"});
+  add(real("numerics.convection_tolerance", "", 1.0, numerics.nonlinear.tolerance, {0.0, 1e-2, true, false},
+           "implicit convection: iterations stop when the relative velocity update is below this"));
   add(real("penalties.gamma_v", "", 1.0, penalties.velocity_jump, Range::non_negative(), "CIP on grad u jumps, Eq. (3.32)"));
   add(real("penalties.gamma_div", "", 1.0, penalties.divergence_jump, Range::non_negative(), "CIP on div u jumps, Eq. (3.32)"));
   add(real("penalties.gamma_p", "", 1.0, penalties.pressure_jump, Range::non_negative(), "CIP on grad p jumps, Eq. (3.32)"));
@@ -111,6 +117,12 @@ PumpCase pump_case_from(const config::Case& input) {
                 .geometry = input.text("numerics.geometry") == "last_level" ? fsi::GeometryCoupling::last_level
                                                                             : fsi::GeometryCoupling::midpoint_predicted,
                 .membrane_degree = int(input.integer("membrane.degree"))};
+  if (const std::string convection = input.text("numerics.convection"); convection != "semi_implicit") {
+    c.numerics.convection = physics::ConvectionStep::implicit;
+    c.numerics.nonlinear.linearisation =
+        convection == "newton" ? physics::Linearisation::newton : physics::Linearisation::picard;
+  }
+  c.numerics.nonlinear.tolerance = input.si("numerics.convection_tolerance");
   if (c.numerics.ramp_periods >= c.numerics.periods)
     throw InputError(input.where("numerics.ramp_periods"), "numerics.ramp_periods",
                      "must end before the last period, over which the metrics are taken", "< numerics.periods");

@@ -27,6 +27,10 @@ struct PumpNumerics {
   physics::TimeScheme fluid_scheme = physics::TimeScheme::bdf1;
   /// The midpoint geometry closes the pump's mass balance to O(dt^2) (fsi::GeometryCoupling).
   fsi::GeometryCoupling geometry = fsi::GeometryCoupling::midpoint_predicted;
+  /// Semi-implicit (the thesis) or implicit convection in each FSI step (fsi::FsiSettings).
+  physics::ConvectionStep convection = physics::ConvectionStep::semi_implicit;
+  physics::NonlinearSolverSettings nonlinear = {.linearisation = physics::Linearisation::newton,
+                                                .max_iterations = 30, .tolerance = 1e-8};
   int membrane_degree = 2;
 };
 

@@ -14,7 +14,7 @@ namespace {
 
 using json = nlohmann::ordered_json;
 
-constexpr int checkpoint_format_version = 1;
+constexpr int checkpoint_format_version = 2;
 
 // Every field of a sample is saved: a new field must join sample_json and sample_of.
 static_assert(sizeof(pump::PumpSample) == 11 * sizeof(double), "PumpSample changed: update its checkpoint");
@@ -156,6 +156,8 @@ void write_checkpoint(const std::filesystem::path& directory, const config::Case
                         {"blood_damage", std::move(blood_damage)},
                         {"envelope_records", std::move(envelope)},
                         {"step_times_s", progress.times.to_json()},
+                        {"linear_solves", progress.solves.total},
+                        {"most_linear_solves_in_a_step", progress.solves.most_in_a_step},
                         {"unknowns", progress.unknowns},
                         {"wall_s", progress.wall_s},
                         {"solver", level_json(level)}};
@@ -195,6 +197,8 @@ std::pair<RunProgress, fsi::FsiCheckpoint> read_checkpoint(const std::filesystem
     progress.times = {times.at("geometry").get<double>(),      times.at("cutting").get<double>(),
                       times.at("transfer").get<double>(),      times.at("flow_assembly").get<double>(),
                       times.at("coupling").get<double>(),      times.at("solve").get<double>()};
+    progress.solves = {checkpoint.at("linear_solves").get<long>(),
+                       checkpoint.at("most_linear_solves_in_a_step").get<int>()};
     progress.unknowns = checkpoint.at("unknowns").get<mesh::Index>();
     progress.wall_s = checkpoint.at("wall_s").get<double>();
     if (progress.samples.size() != std::size_t(progress.step) + 1 || progress.blood_damage.size() != progress.samples.size())

@@ -11,6 +11,7 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <utility>
 #include <vector>
@@ -33,6 +34,16 @@ struct StepTimes {
   nlohmann::ordered_json to_json() const;
 };
 
+/// The linear systems the steps solved: one each, more with implicit convection (its iterations).
+struct LinearSolveCount {
+  long total = 0;
+  int most_in_a_step = 0;
+  void add(const fsi::FsiStepDiagnostics& d) {
+    total += d.flow.nonlinear_iterations;
+    most_in_a_step = std::max(most_in_a_step, d.flow.nonlinear_iterations);
+  }
+};
+
 /// Where a run stands after a step, beside the solver's own state.
 struct RunProgress {
   int step = 0;
@@ -40,6 +51,7 @@ struct RunProgress {
   std::vector<pump::BloodDamageSample<2>> blood_damage;  ///< of the same time levels
   std::vector<std::vector<double>> envelope_records;  ///< of the envelope window, empty before it
   StepTimes times;
+  LinearSolveCount solves;
   mesh::Index unknowns = 0;
   double wall_s = 0.0;  ///< of the sessions before this one
 };

@@ -310,6 +310,7 @@ int run_pump(const config::Case& input, const std::filesystem::path& output_dire
       }
       const fsi::FsiStepDiagnostics& diagnostics = pump.step();
       times.add(diagnostics);
+      progress.solves.add(diagnostics);
       unknowns = diagnostics.n_unknowns;
       samples.push_back(pump.sample());
       progress.blood_damage.push_back(pump.blood_damage_sample());
@@ -355,6 +356,9 @@ int run_pump(const config::Case& input, const std::filesystem::path& output_dire
                      {"membrane_cells", membrane.n_cells()}, {"unknowns", unknowns}};
   summary["steps"] = int(samples.size()) - 1;
   summary["step_times_s"] = times.to_json();
+  if (const int steps_done = int(samples.size()) - 1; steps_done > 0)
+    summary["linear_solves_per_step"] = {{"mean", double(progress.solves.total) / steps_done},
+                                         {"max", progress.solves.most_in_a_step}};
   const bool full_period = samples.back().time_s >= settings.operating_point.period_s() * (1.0 - 1e-9);
   if (full_period) summary.update(pump_summary(samples, progress.blood_damage, section, settings));
   summary["modelled"] = {{"magnet_ring", settings.scene.magnet_ring}, {"contact", settings.scene.contact},

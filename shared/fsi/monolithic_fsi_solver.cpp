@@ -51,7 +51,8 @@ MonolithicFsiSolver<dim, Coords>::MonolithicFsiSolver(const mesh::SimplexMesh<di
                                       for (const auto& body : problem_.rigid_bodies) body->set_time(time_s);
                                     }};
   flow_ = std::make_unique<physics::CutUnsteadyFlowSolver<dim, Coords>>(
-      background, std::move(bodies), std::move(flow), physics::TimeSteppingSettings{.scheme = settings_.fluid_scheme});
+      background, std::move(bodies), std::move(flow), physics::TimeSteppingSettings{
+          .scheme = settings_.fluid_scheme, .convection = settings_.convection, .nonlinear = settings_.nonlinear});
 }
 
 template <int dim, fem::CoordinateSystem Coords>
@@ -149,18 +150,15 @@ physics::FlowBoundaryConditions<dim> MonolithicFsiSolver<dim, Coords>::boundary_
 }
 
 template <int dim, fem::CoordinateSystem Coords>
-physics::LinearSystem MonolithicFsiSolver<dim, Coords>::monolithic_system(const structure::StepForm& form,
-                                                                          const physics::LinearSystem& flow) const {
-  const Index n_flow = flow.rhs.size();
-  const Index n = n_flow + structure_->n_dofs();
+physics::LinearSystem MonolithicFsiSolver<dim, Coords>::coupling_system(const structure::StepForm& form,
+                                                                        Index n_flow) const {
+  const Index n_structure = structure_->n_dofs(), n = n_flow + n_structure;
   CouplingTerms terms{{}, Eigen::VectorXd::Zero(n)};
   add_interface_coupling<dim, Coords>(flow_->space(), problem_.flow.parameters, trace_, form,
                                       [this](const Point<dim>& x) { return on_structure(x); }, n_flow, terms);
   const auto& matrices = structure_->matrices();
   append_entries(structure::effective_matrix(matrices, form), n_flow, terms.entries);
-  physics::LinearSystem system{flow.matrix, std::move(terms.rhs)};
-  system.rhs.head(n_flow) += flow.rhs;
-  system.rhs.tail(structure_->n_dofs()) += structure::step_load(matrices, form);
+  terms.rhs.tail(n_structure) += structure::step_load(matrices, form);
   if (contact_ && contact_->parameters().penalty > 0.0) {
     // (Penalty 0: no contact force, only the crossing check after the solve.)
     // The active contact boundary of d^n, explicit as the geometry (thesis §3.4.3), joined by where
@@ -170,14 +168,22 @@ physics::LinearSystem MonolithicFsiSolver<dim, Coords>::monolithic_system(const 
     const structure::ContactSystem contact =
         contact_->assemble(state.displacement, state.displacement + settings_.time_step_s * state.velocity);
     append_entries(contact.matrix, n_flow, terms.entries);
-    system.rhs.tail(structure_->n_dofs()) += contact.load;
+    terms.rhs.tail(n_structure) += contact.load;
   }
-  // The flow matrix, widened to the monolithic size, plus the coupling and structure blocks: only
-  // those go through triplets.
+  physics::LinearSystem system{Eigen::SparseMatrix<double>(n, n), std::move(terms.rhs)};
+  system.matrix.setFromTriplets(terms.entries.begin(), terms.entries.end());
+  return system;
+}
+
+template <int dim, fem::CoordinateSystem Coords>
+physics::LinearSystem MonolithicFsiSolver<dim, Coords>::monolithic_system(const physics::LinearSystem& coupling,
+                                                                          const physics::LinearSystem& flow) {
+  const Index n_flow = flow.rhs.size(), n = coupling.rhs.size();
+  // The flow matrix, widened to the monolithic size, plus the coupling and structure blocks.
+  physics::LinearSystem system{flow.matrix, coupling.rhs};
+  system.rhs.head(n_flow) += flow.rhs;
   system.matrix.conservativeResize(n, n);
-  Eigen::SparseMatrix<double> coupled(n, n);
-  coupled.setFromTriplets(terms.entries.begin(), terms.entries.end());
-  system.matrix += coupled;
+  system.matrix += coupling.matrix;
   system.matrix.makeCompressed();
   return system;
 }
@@ -242,24 +248,36 @@ const FsiStepDiagnostics& MonolithicFsiSolver<dim, Coords>::step() {
   }
   interface_velocity_ = -form.velocity_offset;  // the fluid's Nitsche data is g0 while assembling
   const physics::FlowProblem<dim> problem = flow_->begin_step(settings_.time_step_s);
-  const physics::LinearSystem flow_system = flow_->step_system(problem);
-  physics::LinearSystem system = [&] {
+  const Index n_flow = flow_->space().layout().n_dofs(), n_structure = structure_->n_dofs();
+  const physics::LinearSystem coupling = [&] {
     ScopedTimer timer(timings.coupling);
-    return monolithic_system(form, flow_system);
+    return coupling_system(form, n_flow);
   }();
   const physics::DirichletConstraints constraints = monolithic_constraints(problem, form.time);
-  const Index n_flow = flow_system.rhs.size(), n_structure = structure_->n_dofs();
-  fem::apply_dirichlet(system.matrix, system.rhs, constraints.dofs, constraints.values);
-  const Eigen::VectorXd solution = [&] {
+  const auto solve_with_flow = [&](const physics::LinearSystem& flow_system) {
+    physics::LinearSystem system = [&] {
+      ScopedTimer timer(timings.coupling);
+      return monolithic_system(coupling, flow_system);
+    }();
+    fem::apply_dirichlet(system.matrix, system.rhs, constraints.dofs, constraints.values);
     ScopedTimer timer(timings.solve);
     return solve(system, n_flow, form.time);
-  }();
+  };
+  Eigen::VectorXd solution = solve_with_flow(flow_->step_system(problem));
+  int nonlinear_iterations = 1;
+  if (problem.convection && settings_.convection == physics::ConvectionStep::implicit)
+    nonlinear_iterations = physics::iterate_implicit_step(
+        solution, flow_->space().layout().scalar_dofs * dim, settings_.nonlinear, form.time,
+        [&](const Eigen::VectorXd& iterate) {
+          return solve_with_flow(flow_->step_system(problem, iterate.head(n_flow)));
+        });
   if (!solution.allFinite()) throw NumericalFailure(form.time, "FSI: the monolithic solution is not finite");
 
   if (contact_) contact_->check_penetration(solution.tail(n_structure), form.time);
   std::visit([&](auto& scheme) { scheme.complete_step(solution.tail(n_structure)); }, *scheme_);
   interface_velocity_ = structure_state().velocity;
   diagnostics_.flow = flow_->end_step(solution.head(n_flow));
+  diagnostics_.flow.nonlinear_iterations = nonlinear_iterations;
   diagnostics_.n_structure_dofs = n_structure;
   diagnostics_.n_unknowns = n_flow + n_structure;
   return diagnostics_;

@@ -20,6 +20,11 @@
 /// the velocity into freshly uncovered cells. The structure is thinner than a fluid cell where the
 /// membrane is: the cut's XFEM components give each side its own dofs (cut::FluidDomain).
 ///
+/// Convection: semi-implicit as in the thesis (the velocity extrapolated from the last levels,
+/// one linear system per step), or implicit (FsiSettings::convection): Newton or Picard iterations
+/// on the flow of the new level, each a monolithic solve with the coupling, structure and contact
+/// blocks assembled once per step; geometry and interface data stay those of the step.
+///
 /// Which body a fluid interface point belongs to: the one whose level set is closest to zero there.
 ///
 /// Contact (thesis Eq. 3.46): with a structure::ContactModel, its penalty matrix and load on the
@@ -89,6 +94,11 @@ struct FsiSettings {
   MonolithicSolver solver = MonolithicSolver::direct;
   GmresSettings gmres = {};
   GeometryCoupling geometry = GeometryCoupling::last_level;
+  /// Semi-implicit: the convection velocity extrapolated from the previous levels, one linear
+  /// system per step (the thesis). Implicit: Picard or Newton iterations on the flow of the new
+  /// level inside the monolithic step (`nonlinear`), the geometry and the coupling held fixed.
+  physics::ConvectionStep convection = physics::ConvectionStep::semi_implicit;
+  physics::NonlinearSolverSettings nonlinear = {};
 };
 
 /// Wall time of the parts of an FSI step [s].
@@ -165,9 +175,13 @@ class MonolithicFsiSolver {
   /// velocity on a rigid body.
   Vector<dim> interface_data(const Point<dim>& x) const;
   physics::FlowBoundaryConditions<dim> boundary_conditions(double time_s) const;
-  /// The block system of Eq. (3.51) of the step `form`, around the step's flow system (before
-  /// strong conditions), with the contact terms if any.
-  physics::LinearSystem monolithic_system(const structure::StepForm& form, const physics::LinearSystem& flow) const;
+  /// The blocks of Eq. (3.51) of the step `form` that do not depend on the flow's linearisation:
+  /// the interface coupling, the structure and the contact terms if any, on the monolithic size
+  /// n_flow + structure dofs.
+  physics::LinearSystem coupling_system(const structure::StepForm& form, Index n_flow) const;
+  /// The block system of Eq. (3.51): the coupling blocks plus a flow system (before strong conditions).
+  static physics::LinearSystem monolithic_system(const physics::LinearSystem& coupling,
+                                                 const physics::LinearSystem& flow);
   /// Solves the constrained monolithic system with the solver of the settings.
   Eigen::VectorXd solve(const physics::LinearSystem& system, Index n_flow, double time_s);
   /// The flow's strong conditions and the structure's prescribed motion at time_s.

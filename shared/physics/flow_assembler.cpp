@@ -114,11 +114,14 @@ void FlowAssembler<Space>::add_time_derivative(LinearSystem& system, double coef
 
 template <FlowSpace Space>
 void FlowAssembler<Space>::add_backflow(LinearSystem& system, std::string_view boundary,
-                                        const Eigen::VectorXd& convective, double beta) const {
+                                        const Eigen::VectorXd& convective, double beta,
+                                        Linearisation linearisation) const {
   fem::MatrixAssembler assembler(system.matrix);
   space_.for_each_boundary_piece(boundary, [&](const auto& values, const auto& points, const auto& rows) {
-    assembler.add(rows, backflow_matrix(values, std::span(points.normals), parameters_.fluid,
-                                        gather<CellUnknowns<dim>>(convective, rows), beta));
+    const auto local = backflow_system(values, std::span(points.normals), parameters_.fluid,
+                                       gather<CellUnknowns<dim>>(convective, rows), beta, linearisation);
+    assembler.add(rows, local.matrix);
+    fem::add_local_vector(system.rhs, rows, local.rhs);
   });
 }
 

@@ -53,10 +53,10 @@ class FlowAssembler {
   /// in the matrix and rho (history, v) in the right-hand side, with `history` a global flow vector
   /// (its velocity part; e.g. u^n / dt for BDF1) [m/s^2].
   void add_time_derivative(LinearSystem& system, double coefficient, const Eigen::VectorXd& history) const;
-  /// Directional do-nothing backflow term of a pressure boundary around `convective` (u*), weight
-  /// beta (flow_boundary_kernels.hpp).
-  void add_backflow(LinearSystem& system, std::string_view boundary, const Eigen::VectorXd& convective,
-                    double beta) const;
+  /// Directional do-nothing backflow term of a pressure boundary linearised around `convective`
+  /// (u*), weight beta (flow_boundary_kernels.hpp).
+  void add_backflow(LinearSystem& system, std::string_view boundary, const Eigen::VectorXd& convective, double beta,
+                    Linearisation linearisation) const;
 
   /// Every term of `problem` linearised around `convective` (Stokes if null), with the CIP
   /// velocity scales of `stabilisation_velocity`, before strong conditions. The fluid and the

@@ -90,21 +90,29 @@ double normal_flux(const FlowCellValues<dim, Coords>& values, std::span<const Ve
 }
 
 template <int dim, fem::CoordinateSystem Coords>
-typename CellUnknowns<dim>::Matrix backflow_matrix(const FlowCellValues<dim, Coords>& values,
-                                                   std::span<const Vector<dim>> normals, const FluidProperties& fluid,
-                                                   const typename CellUnknowns<dim>::Vector& convective, double beta) {
+LocalSystem<CellUnknowns<dim>> backflow_system(const FlowCellValues<dim, Coords>& values,
+                                               std::span<const Vector<dim>> normals, const FluidProperties& fluid,
+                                               const typename CellUnknowns<dim>::Vector& convective, double beta,
+                                               Linearisation linearisation) {
   require_normal_per_point(values, normals);
   using Unknowns = CellUnknowns<dim>;
   constexpr int n = dim + 1;
-  typename Unknowns::Matrix local = Unknowns::Matrix::Zero();
+  LocalSystem<Unknowns> local;
   const auto velocity = Unknowns::nodal(convective).template leftCols<dim>();
   for (int q = 0; q < values.n_points(); ++q) {
-    const double inflow = std::min((velocity.transpose() * values.values(q)).dot(normals[q]), 0.0);
-    if (inflow == 0.0) continue;
     const auto& phi = values.values(q);
-    const Eigen::Matrix<double, n, n> block =
-        -0.5 * beta * fluid.density * inflow * values.JxW(q) * phi * phi.transpose();
-    for (int c = 0; c < dim; ++c) local.template block<n, n>(c * n, c * n) += block;
+    const Vector<dim> u = velocity.transpose() * phi;
+    const double inflow = std::min(u.dot(normals[q]), 0.0);
+    if (inflow == 0.0) continue;
+    const double weight = -0.5 * beta * fluid.density * values.JxW(q);
+    const Eigen::Matrix<double, n, n> block = weight * inflow * phi * phi.transpose();
+    for (int c = 0; c < dim; ++c) local.matrix.template block<n, n>(c * n, c * n) += block;
+    if (linearisation == Linearisation::picard) continue;
+    for (int c = 0; c < dim; ++c) {
+      for (int d = 0; d < dim; ++d)
+        local.matrix.template block<n, n>(c * n, d * n) += (weight * u[c] * normals[q][d]) * phi * phi.transpose();
+      local.rhs.template segment<n>(c * n) += (weight * inflow * u[c]) * phi;
+    }
   }
   return local;
 }
@@ -119,9 +127,9 @@ double data_flux(const FlowCellValues<dim, Coords>& values, std::span<const Vect
 }
 
 #define WMBP_INSTANTIATE(dim, Coords)                                                                        \
-  template CellUnknowns<dim>::Matrix backflow_matrix<dim, Coords>(                                           \
+  template LocalSystem<CellUnknowns<dim>> backflow_system<dim, Coords>(                                     \
       const FlowCellValues<dim, Coords>&, std::span<const Vector<dim>>, const FluidProperties&,             \
-      const CellUnknowns<dim>::Vector&, double);                                                             \
+      const CellUnknowns<dim>::Vector&, double, Linearisation);                                              \
   template double data_flux<dim, Coords>(const FlowCellValues<dim, Coords>&, std::span<const Vector<dim>>,   \
                                          const VectorField<dim>&);                                           \
   template CellUnknowns<dim>::Vector traction_vector<dim, Coords>(                                           \

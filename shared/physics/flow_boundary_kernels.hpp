@@ -38,15 +38,18 @@ double normal_flux(const FlowCellValues<dim, Coords>& values, std::span<const Ve
                    const typename CellUnknowns<dim>::Vector& local);
 
 /// Directional do-nothing backflow stabilisation of a pressure boundary (Braack & Mucha 2014,
-/// Moghadam et al. 2011): the matrix of -beta rho/2 int (u* . n)_- (u, v), (a)_- = min(a, 0), with
-/// `convective` the local coefficients of u*. It cancels, where fluid enters, the boundary flux
-/// rho/2 int (u* . n) |u|^2 of the skew-symmetric convection (flow_cell_kernels.hpp), which would
-/// otherwise feed kinetic energy into the flow; at outflow it vanishes, so the condition stays
-/// sigma n = t there.
+/// Moghadam et al. 2011): B(u) = -beta rho/2 int (u . n)_- (u, v), (a)_- = min(a, 0), linearised
+/// around u* (`convective`, its local coefficients). It cancels, where fluid enters, the boundary
+/// flux rho/2 int (u . n) |u|^2 of the skew-symmetric convection (flow_cell_kernels.hpp), which
+/// would otherwise feed kinetic energy into the flow; at outflow it vanishes, so the condition
+/// stays sigma n = t there. Picard: the matrix of -beta rho/2 int (u* . n)_- (u, v). Newton adds
+/// the derivative of the inflow rate, -beta rho/2 int_{u* . n < 0} (u . n)(u*, v), and the
+/// right-hand side B(u*) that makes the solution the next iterate (as the Newton convection).
 template <int dim, fem::CoordinateSystem Coords>
-typename CellUnknowns<dim>::Matrix backflow_matrix(const FlowCellValues<dim, Coords>& values,
-                                                   std::span<const Vector<dim>> normals, const FluidProperties& fluid,
-                                                   const typename CellUnknowns<dim>::Vector& convective, double beta);
+LocalSystem<CellUnknowns<dim>> backflow_system(const FlowCellValues<dim, Coords>& values,
+                                               std::span<const Vector<dim>> normals, const FluidProperties& fluid,
+                                               const typename CellUnknowns<dim>::Vector& convective, double beta,
+                                               Linearisation linearisation);
 
 /// Volume flux int g . n of a boundary velocity g through the points [m^3/s] (planar: [m^2/s]).
 template <int dim, fem::CoordinateSystem Coords>
@@ -54,9 +57,9 @@ double data_flux(const FlowCellValues<dim, Coords>& values, std::span<const Vect
                  const VectorField<dim>& velocity);
 
 #define WMBP_DECLARE(dim, Coords)                                                                                   \
-  extern template CellUnknowns<dim>::Matrix backflow_matrix<dim, Coords>(                                           \
+  extern template LocalSystem<CellUnknowns<dim>> backflow_system<dim, Coords>(                                     \
       const FlowCellValues<dim, Coords>&, std::span<const Vector<dim>>, const FluidProperties&,                    \
-      const CellUnknowns<dim>::Vector&, double);                                                                    \
+      const CellUnknowns<dim>::Vector&, double, Linearisation);                                                     \
   extern template double data_flux<dim, Coords>(const FlowCellValues<dim, Coords>&, std::span<const Vector<dim>>,   \
                                                 const VectorField<dim>&);                                           \
   extern template CellUnknowns<dim>::Vector traction_vector<dim, Coords>(                                           \

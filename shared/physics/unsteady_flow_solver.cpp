@@ -31,6 +31,20 @@ double consistent_flow_rate(const Space& space, const Eigen::VectorXd& solution,
 
 }  // namespace
 
+int iterate_implicit_step(Eigen::VectorXd& solution, Eigen::Index n_velocity, const NonlinearSolverSettings& settings,
+                          double time_s, const std::function<Eigen::VectorXd(const Eigen::VectorXd&)>& solve_around) {
+  double update = 0.0;
+  for (int solves = 2; solves <= settings.max_iterations; ++solves) {
+    Eigen::VectorXd iterate = solve_around(solution);
+    update = (iterate.head(n_velocity) - solution.head(n_velocity)).norm() / iterate.head(n_velocity).norm();
+    solution = std::move(iterate);
+    if (update <= settings.tolerance) return solves;
+  }
+  throw NumericalFailure(time_s, fmt::format("unsteady flow: the implicit step did not converge in {} iterations "
+                                             "(last relative update {:.3e})",
+                                             settings.max_iterations, update));
+}
+
 template <int dim, fem::CoordinateSystem Coords>
 CutUnsteadyFlowSolver<dim, Coords>::CutUnsteadyFlowSolver(const mesh::SimplexMesh<dim>& background,
                                                           MovingBodies<dim> bodies, UnsteadyFlowProblem<dim> problem,
@@ -146,7 +160,7 @@ LinearSystem CutUnsteadyFlowSolver<dim, Coords>::assemble_step(const FlowProblem
   assembler_->add_time_derivative(system, time_derivative_coefficient_, history_);
   if (problem.convection)
     for (const std::string& boundary : problem_.backflow_stabilised)
-      assembler_->add_backflow(system, boundary, convective, problem_.backflow_coefficient);
+      assembler_->add_backflow(system, boundary, convective, problem_.backflow_coefficient, linearisation);
   return system;
 }
 
@@ -203,6 +217,13 @@ LinearSystem CutUnsteadyFlowSolver<dim, Coords>::step_system(const FlowProblem<d
 }
 
 template <int dim, fem::CoordinateSystem Coords>
+LinearSystem CutUnsteadyFlowSolver<dim, Coords>::step_system(const FlowProblem<dim>& problem,
+                                                             const Eigen::VectorXd& iterate) const {
+  ScopedTimer timer(diagnostics_.timings.assembly);
+  return assemble_step(problem, iterate, settings_.nonlinear.linearisation);
+}
+
+template <int dim, fem::CoordinateSystem Coords>
 const StepDiagnostics& CutUnsteadyFlowSolver<dim, Coords>::end_step(Eigen::VectorXd solution) {
   older_velocity_ = std::move(current_velocity_);
   solution_ = std::move(solution);
@@ -223,28 +244,10 @@ const StepDiagnostics& CutUnsteadyFlowSolver<dim, Coords>::step(double time_step
     return solve(std::move(system), constraints);
   };
   Eigen::VectorXd next = solve_system(step_system(problem));
-  if (problem.convection && settings_.convection == ConvectionStep::implicit) {
-    const Eigen::Index n_velocity = current_velocity_.size();
-    const NonlinearSolverSettings& nonlinear = settings_.nonlinear;
-    bool converged = false;
-    double update = 0.0;
-    for (int k = 1; k < nonlinear.max_iterations && !converged; ++k) {
-      LinearSystem system = [&] {
-        ScopedTimer timer(timings.assembly);
-        return assemble_step(problem, next, nonlinear.linearisation);
-      }();
-      Eigen::VectorXd iterate = solve_system(std::move(system));
-      update = (iterate.head(n_velocity) - next.head(n_velocity)).norm() / iterate.head(n_velocity).norm();
-      next = std::move(iterate);
-      diagnostics_.nonlinear_iterations = k + 1;
-      converged = update <= nonlinear.tolerance;
-    }
-    if (!converged)
-      throw NumericalFailure(diagnostics_.time_s,
-                             fmt::format("unsteady flow: the implicit step did not converge in {} iterations "
-                                         "(last relative update {:.3e})",
-                                         nonlinear.max_iterations, update));
-  }
+  if (problem.convection && settings_.convection == ConvectionStep::implicit)
+    diagnostics_.nonlinear_iterations = iterate_implicit_step(
+        next, current_velocity_.size(), settings_.nonlinear, diagnostics_.time_s,
+        [&](const Eigen::VectorXd& iterate) { return solve_system(step_system(problem, iterate)); });
   return end_step(std::move(next));
 }
 

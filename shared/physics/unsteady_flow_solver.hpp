@@ -21,7 +21,8 @@
 /// Backflow stabilisation of pressure (traction or do-nothing) boundaries: the directional
 /// do-nothing term (Braack & Mucha 2014; Moghadam, Bazilevs et al. 2011)
 ///   − beta rho/2 ∫ (u* . n)_− u . v,  (a)_− = min(a, 0),
-/// on the boundaries listed in UnsteadyFlowProblem::backflow_stabilised. With the skew-symmetric
+/// on the boundaries listed in UnsteadyFlowProblem::backflow_stabilised (in an implicit step u* is
+/// the iterate, and Newton linearises (u . n)_− u in full, flow_boundary_kernels.hpp). With the skew-symmetric
 /// convection (Eq. 3.31), whose boundary flux is rho/2 ∫ (u* . n) |u|², beta = 1 leaves only the
 /// outflow part rho/2 ∫ (u* . n)_+ |u|² >= 0, so inflow through a pressure boundary cannot feed
 /// kinetic energy into the flow.
@@ -85,6 +86,14 @@ struct TimeSteppingSettings {
   /// For ConvectionStep::implicit only.
   NonlinearSolverSettings nonlinear = {};
 };
+
+/// The Picard or Newton iterations of an implicit step: `solution` holds the first solution (of the
+/// system around the extrapolated velocity) and is replaced by `solve_around(solution)`, the next
+/// iterate, until ||u^{k+1} − u^k|| <= tolerance ||u^{k+1}|| on its first n_velocity entries.
+/// Returns the number of solves including the first; NumericalFailure at time_s if the iterations
+/// do not converge within settings.max_iterations solves.
+int iterate_implicit_step(Eigen::VectorXd& solution, Eigen::Index n_velocity, const NonlinearSolverSettings& settings,
+                          double time_s, const std::function<Eigen::VectorXd(const Eigen::VectorXd&)>& solve_around);
 
 /// A body force density f(x, t) [N/m^3].
 template <int dim>
@@ -192,6 +201,9 @@ class CutUnsteadyFlowSolver {
   FlowProblem<dim> begin_step(double time_step_s);
   /// The flow system of the step begun, around the extrapolated convection velocity.
   LinearSystem step_system(const FlowProblem<dim>& problem) const;
+  /// The flow system of the step begun, linearised around an iterate of u^{n+1} (flow layout) as
+  /// settings().nonlinear says (Picard or Newton): the iterations of an implicit step.
+  LinearSystem step_system(const FlowProblem<dim>& problem, const Eigen::VectorXd& iterate) const;
   /// Accepts the flow vector of the new time level on space()'s layout.
   const StepDiagnostics& end_step(Eigen::VectorXd solution);
 

@@ -10,6 +10,8 @@
 //     time series up to the failure is kept, as is a fields.pvd listing the levels written before it;
 //   - the mean outflow of every period is in summary.json, the last one being the run's Q, and a note
 //     says when the last two differ by more than 5 % (two coarse periods from rest);
+//   - implicit convection (numerics.convection newton or picard) solves each step's nonlinear system:
+//     both give the same flow, Newton in fewer solves per step (reported in summary.json);
 //   - a bad value exits 2 before anything is written.
 #include "../cli/cli_harness.hpp"
 
@@ -64,6 +66,28 @@ TEST(PumpRun, ReportsTheFlowOfEveryPeriodAndWhetherItHasSettled) {
   EXPECT_EQ(last, summary["flow_rate_l_min"].get<double>());
   const bool settled = std::abs(last - before) <= 0.05 * std::abs(last);
   EXPECT_EQ(result.out.find("The flow has not settled") == std::string::npos, settled) << result.out;
+}
+
+TEST(PumpRun, ImplicitConvectionGivesTheSameFlowByNewtonOrPicard) {
+  const auto run = [](const std::string& convection) {
+    const fs::path folder = scratch(), output = folder / "out";
+    const Result result =
+        wmbp("run " + source("data/cases/pump/flat-default.yaml") +
+                 " --set mesh.refinement=0.5 --set numerics.periods=1 --set numerics.steps_per_period=12"
+                 " --set operating_point.stroke_mm=0.5 --set output.fields_every=0 --set numerics.convection_tolerance=1e-10"
+                 " --set numerics.convection=" + convection + " -o " + output.string(),
+             folder);
+    EXPECT_EQ(result.exit_code, 0) << result.err;
+    return nlohmann::json::parse(slurp(output / "summary.json"));
+  };
+  const auto semi = run("semi_implicit"), newton = run("newton"), picard = run("picard");
+  const auto solves = [](const nlohmann::json& summary) { return summary["linear_solves_per_step"]["mean"].get<double>(); };
+  EXPECT_EQ(solves(semi), 1.0);
+  EXPECT_LT(solves(newton), solves(picard));
+  const double q_newton = newton["flow_rate_l_min"].get<double>(), q_picard = picard["flow_rate_l_min"].get<double>();
+  EXPECT_NEAR(q_picard, q_newton, 1e-7 * std::abs(q_newton));
+  // the implicit step is another scheme: its flow differs from the semi-implicit one by O(dt)
+  EXPECT_GT(std::abs(semi["flow_rate_l_min"].get<double>() - q_newton), 1e-4 * std::abs(q_newton));
 }
 
 TEST(PumpRun, WritesTheMetricsOfOnePeriod) {

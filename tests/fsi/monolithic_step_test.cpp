@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -169,6 +170,58 @@ TEST(MonolithicFsiStep, GmresWithBlockGaussSeidelReachesTheDirectSolutionIn3D) {
   EXPECT_LE(gmres.gmres_iterations, 10);
   EXPECT_LT(direct.worst_mass_residual, 3e-8);
   EXPECT_LT(gmres.worst_mass_residual, 3e-8);
+}
+
+// Flow driven through a channel (no-slip top and bottom, Δp from left to right, Re about 100 on the
+// block) past the elastic block from rest, 4 steps at a Courant number of about 1: the convection
+// matters, so the semi-implicit step and the implicit one differ, and the implicit step, solved by
+// Newton or by Picard iterations, is one nonlinear system with one solution.
+struct ChannelRun {
+  Eigen::VectorXd flow, displacement;
+  int most_solves = 0;  ///< in a step
+};
+
+ChannelRun drive_channel_past_block(FsiSettings settings) {
+  const auto background = mesh::structured_simplex_mesh<2>(Point<2>::Zero(), Point<2>::Ones(), {24, 24});
+  const auto block_mesh = mesh::structured_simplex_mesh<2>(Point<2>::Constant(lower), Point<2>::Constant(upper), {6, 6});
+  const structure::ElasticStructure<2, fem::Cartesian<2>> block(
+      block_mesh, structure::ElasticMaterial::from_young_poisson(young, poisson, 1000.0), {});
+  FsiProblem<2> problem;
+  problem.flow.parameters = {.fluid = {.density = 1000.0, .viscosity = 0.5}};
+  problem.flow.boundary_conditions = [](double) {
+    physics::FlowBoundaryConditions<2> conditions;
+    conditions.velocity = {physics::no_slip<2>("bottom"), physics::no_slip<2>("top")};
+    conditions.traction = {physics::prescribed_pressure<2>("left", 2000.0), physics::prescribed_pressure<2>("right", 0.0)};
+    return conditions;
+  };
+  problem.flow.backflow_stabilised = {"left", "right"};
+  settings.time_step_s = 0.02;
+  MonolithicFsiSolver<2, fem::Cartesian<2>> solver(background, block, problem, settings);
+  solver.initialise(0.0);
+  ChannelRun run;
+  for (int n = 0; n < 4; ++n) run.most_solves = std::max(run.most_solves, solver.step().flow.nonlinear_iterations);
+  run.flow = solver.flow().solution();
+  run.displacement = solver.structure_state().displacement;
+  return run;
+}
+
+TEST(MonolithicFsiStep, ImplicitConvectionIsOneNonlinearStepWhetherNewtonOrPicardSolvesIt) {
+  using physics::Linearisation;
+  const auto implicit = [](Linearisation linearisation) {
+    return FsiSettings{.convection = physics::ConvectionStep::implicit,
+                       .nonlinear = {.linearisation = linearisation, .max_iterations = 60, .tolerance = 1e-11}};
+  };
+  const ChannelRun semi = drive_channel_past_block({});
+  const ChannelRun newton = drive_channel_past_block(implicit(Linearisation::newton));
+  const ChannelRun picard = drive_channel_past_block(implicit(Linearisation::picard));
+  const auto relative = [](const Eigen::VectorXd& a, const Eigen::VectorXd& b) { return (a - b).norm() / b.norm(); };
+  EXPECT_EQ(semi.most_solves, 1);
+  EXPECT_GT(relative(semi.flow, newton.flow), 1e-3) << "the convection does not matter in this scene";
+  EXPECT_LT(relative(picard.flow, newton.flow), 1e-9);
+  EXPECT_LT(relative(picard.displacement, newton.displacement), 1e-9);
+  std::printf("solves per step: Newton %d, Picard %d; semi-implicit vs implicit flow %.2e\n", newton.most_solves,
+              picard.most_solves, relative(semi.flow, newton.flow));
+  EXPECT_LT(newton.most_solves, picard.most_solves);  // quadratic against linear convergence
 }
 
 }  // namespace
