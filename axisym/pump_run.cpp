@@ -16,6 +16,7 @@
 
 #include <chrono>
 #include <csignal>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <numbers>
@@ -334,6 +335,7 @@ int run_pump(const config::Case& input, const std::filesystem::path& output_dire
         fmt::print("step {:5d}/{}  t = {:7.3f} ms  Q(last period) = {:7.3f} l/min  {} unknowns  elapsed {}, ETA {}\n", n,
                    steps, 1e3 * pump.time(), to_l_min * running.mean_outlet_flow_m3_s, unknowns, duration(elapsed),
                    duration(elapsed / (n - first_step + 1) * (steps - n)));
+        std::fflush(stdout);  // progress, also when stdout is a file (block-buffered)
       }
     }
   } catch (const NumericalFailure& e) {

@@ -213,7 +213,10 @@ FlowProblem<dim> CutUnsteadyFlowSolver<dim, Coords>::begin_step(double time_step
 template <int dim, fem::CoordinateSystem Coords>
 LinearSystem CutUnsteadyFlowSolver<dim, Coords>::step_system(const FlowProblem<dim>& problem) const {
   ScopedTimer timer(diagnostics_.timings.assembly);
-  return assemble_step(problem, stabilisation_velocity_, Linearisation::picard);
+  // An implicit step starts its iterations from u*: its first solve is already one of them.
+  const bool implicit = problem.convection && settings_.convection == ConvectionStep::implicit;
+  return assemble_step(problem, stabilisation_velocity_,
+                       implicit ? settings_.nonlinear.linearisation : Linearisation::picard);
 }
 
 template <int dim, fem::CoordinateSystem Coords>

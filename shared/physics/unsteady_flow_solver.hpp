@@ -199,7 +199,9 @@ class CutUnsteadyFlowSolver {
   ///   flow.end_step(flow_part_of_the_solution);
   /// begin_step returns the problem at the new time level.
   FlowProblem<dim> begin_step(double time_step_s);
-  /// The flow system of the step begun, around the extrapolated convection velocity.
+  /// The flow system of the step begun, around the extrapolated convection velocity u*: the
+  /// semi-implicit step's, or the first iteration of an implicit one (linearised as
+  /// settings().nonlinear says, from the guess u*).
   LinearSystem step_system(const FlowProblem<dim>& problem) const;
   /// The flow system of the step begun, linearised around an iterate of u^{n+1} (flow layout) as
   /// settings().nonlinear says (Picard or Newton): the iterations of an implicit step.
