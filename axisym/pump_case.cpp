@@ -57,9 +57,10 @@ void declare_pump_keys(config::Schema& schema) {
        .doc = "fluid cut by the membrane at the predicted midpoint of each step (mass balance O(dt^2)) or at the "
               "last time level (the thesis, O(dt))"});
   add({.path = "numerics.convection", .type = ValueType::choice, .default_value = std::string("semi_implicit"),
-       .choices = {"semi_implicit", "newton", "picard"},
+       .choices = {"semi_implicit", "newton", "picard", "modified_newton"},
        .doc = "convection in each step: extrapolated from the last levels, one linear system (the thesis), or "
-              "implicit by Newton or Picard iterations inside the monolithic step"});
+              "implicit by Newton or Picard iterations inside the monolithic step, or by Newton iterations "
+              "that keep the step's first factorisation (modified Newton: the same flow, fewer factorisations)"});
   add(real("numerics.convection_tolerance", "", 1.0, numerics.nonlinear.tolerance, {0.0, 1e-2, true, false},
            "implicit convection: iterations stop when the relative velocity update is below this"));
   add(real("penalties.gamma_v", "", 1.0, penalties.velocity_jump, Range::non_negative(), "CIP on grad u jumps, Eq. (3.32)"));
@@ -118,9 +119,10 @@ PumpCase pump_case_from(const config::Case& input) {
                                                                             : fsi::GeometryCoupling::midpoint_predicted,
                 .membrane_degree = int(input.integer("membrane.degree"))};
   if (const std::string convection = input.text("numerics.convection"); convection != "semi_implicit") {
-    c.numerics.convection = physics::ConvectionStep::implicit;
+    c.numerics.convection = convection == "modified_newton" ? physics::ConvectionStep::implicit_modified
+                                                            : physics::ConvectionStep::implicit;
     c.numerics.nonlinear.linearisation =
-        convection == "newton" ? physics::Linearisation::newton : physics::Linearisation::picard;
+        convection == "picard" ? physics::Linearisation::picard : physics::Linearisation::newton;
   }
   c.numerics.nonlinear.tolerance = input.si("numerics.convection_tolerance");
   if (c.numerics.ramp_periods >= c.numerics.periods)

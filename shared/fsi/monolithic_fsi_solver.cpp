@@ -254,23 +254,31 @@ const FsiStepDiagnostics& MonolithicFsiSolver<dim, Coords>::step() {
     return coupling_system(form, n_flow);
   }();
   const physics::DirichletConstraints constraints = monolithic_constraints(problem, form.time);
-  const auto solve_with_flow = [&](const physics::LinearSystem& flow_system) {
-    physics::LinearSystem system = [&] {
-      ScopedTimer timer(timings.coupling);
-      return monolithic_system(coupling, flow_system);
-    }();
+  const auto with_flow = [&](const physics::LinearSystem& flow_system) {
+    ScopedTimer timer(timings.coupling);
+    physics::LinearSystem system = monolithic_system(coupling, flow_system);
     fem::apply_dirichlet(system.matrix, system.rhs, constraints.dofs, constraints.values);
+    return system;
+  };
+  const auto timed_solve = [&](const physics::LinearSystem& system) {
     ScopedTimer timer(timings.solve);
     return solve(system, n_flow, form.time);
   };
-  Eigen::VectorXd solution = solve_with_flow(flow_->step_system(problem));
+  Eigen::VectorXd solution = timed_solve(with_flow(flow_->step_system(problem)));
   int nonlinear_iterations = 1;
-  if (problem.convection && settings_.convection == physics::ConvectionStep::implicit)
+  if (problem.convection && physics::is_implicit(settings_.convection)) {
+    // GMRES keeps no factorisation: with it every iteration is solved in full.
+    const bool keep_factorisation = settings_.convection == physics::ConvectionStep::implicit_modified &&
+                                    settings_.solver == MonolithicSolver::direct;
     nonlinear_iterations = physics::iterate_implicit_step(
-        solution, flow_->space().layout().scalar_dofs * dim, settings_.nonlinear, form.time,
-        [&](const Eigen::VectorXd& iterate) {
-          return solve_with_flow(flow_->step_system(problem, iterate.head(n_flow)));
+        solution, flow_->space().layout().scalar_dofs * dim, settings_.nonlinear, keep_factorisation, form.time,
+        [&](const Eigen::VectorXd& iterate, bool factorise) {
+          const physics::LinearSystem system = with_flow(flow_->step_system(problem, iterate.head(n_flow)));
+          if (factorise) return timed_solve(system);
+          ScopedTimer timer(timings.solve);
+          return physics::corrected_iterate(system, iterate, direct_);
         });
+  }
   if (!solution.allFinite()) throw NumericalFailure(form.time, "FSI: the monolithic solution is not finite");
 
   if (contact_) contact_->check_penetration(solution.tail(n_structure), form.time);

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/errors.hpp"
 #include "core/scoped_timer.hpp"
@@ -32,17 +33,30 @@ double consistent_flow_rate(const Space& space, const Eigen::VectorXd& solution,
 }  // namespace
 
 int iterate_implicit_step(Eigen::VectorXd& solution, Eigen::Index n_velocity, const NonlinearSolverSettings& settings,
-                          double time_s, const std::function<Eigen::VectorXd(const Eigen::VectorXd&)>& solve_around) {
-  double update = 0.0;
+                          bool keep_factorisation, double time_s, const NextIterate& next_iterate) {
+  // A kept factorisation serves while it shrinks the update at least this much per iteration. The
+  // first one (u*'s linearisation) does so on most steps of the pump; where the flow turns within
+  // the step it stalls and the iterations diverge, and a new linearisation is needed (measured on
+  // the flat pump, 84 steps per period: 1.2 factorisations and 6 iterations per step at 0.3).
+  constexpr double kContraction = 0.3;
+  double update = 0.0, previous_update = std::numeric_limits<double>::infinity();
+  bool factorise = !keep_factorisation;
   for (int solves = 2; solves <= settings.max_iterations; ++solves) {
-    Eigen::VectorXd iterate = solve_around(solution);
+    Eigen::VectorXd iterate = next_iterate(solution, factorise);
     update = (iterate.head(n_velocity) - solution.head(n_velocity)).norm() / iterate.head(n_velocity).norm();
     solution = std::move(iterate);
     if (update <= settings.tolerance) return solves;
+    factorise = !keep_factorisation || !(update <= kContraction * previous_update);
+    previous_update = update;
   }
   throw NumericalFailure(time_s, fmt::format("unsteady flow: the implicit step did not converge in {} iterations "
                                              "(last relative update {:.3e})",
                                              settings.max_iterations, update));
+}
+
+Eigen::VectorXd corrected_iterate(const LinearSystem& system, const Eigen::VectorXd& iterate,
+                                  const fem::DirectSolver& factorisation) {
+  return iterate + factorisation.solve(system.rhs - system.matrix * iterate);
 }
 
 template <int dim, fem::CoordinateSystem Coords>
@@ -165,14 +179,6 @@ LinearSystem CutUnsteadyFlowSolver<dim, Coords>::assemble_step(const FlowProblem
 }
 
 template <int dim, fem::CoordinateSystem Coords>
-Eigen::VectorXd CutUnsteadyFlowSolver<dim, Coords>::solve(LinearSystem system,
-                                                          const DirichletConstraints& constraints) {
-  fem::apply_dirichlet(system.matrix, system.rhs, constraints.dofs, constraints.values);
-  solver_.factorize(system.matrix, time_s_);
-  return solver_.solve(system.rhs);
-}
-
-template <int dim, fem::CoordinateSystem Coords>
 FlowProblem<dim> CutUnsteadyFlowSolver<dim, Coords>::begin_step(double time_step_s) {
   if (!(time_step_s > 0.0)) throw std::invalid_argument("unsteady flow: the time step must be positive");
   if (!assembler_) throw std::logic_error("unsteady flow: step() before initialise()");
@@ -214,7 +220,7 @@ template <int dim, fem::CoordinateSystem Coords>
 LinearSystem CutUnsteadyFlowSolver<dim, Coords>::step_system(const FlowProblem<dim>& problem) const {
   ScopedTimer timer(diagnostics_.timings.assembly);
   // An implicit step starts its iterations from u*: its first solve is already one of them.
-  const bool implicit = problem.convection && settings_.convection == ConvectionStep::implicit;
+  const bool implicit = problem.convection && is_implicit(settings_.convection);
   return assemble_step(problem, stabilisation_velocity_,
                        implicit ? settings_.nonlinear.linearisation : Linearisation::picard);
 }
@@ -242,15 +248,25 @@ const StepDiagnostics& CutUnsteadyFlowSolver<dim, Coords>::step(double time_step
   const FlowProblem<dim> problem = begin_step(time_step_s);
   const DirichletConstraints constraints = space().constraints(problem.boundary_conditions.velocity);
   StepTimings& timings = diagnostics_.timings;
-  const auto solve_system = [&](LinearSystem system) {
-    ScopedTimer timer(timings.solve);
-    return solve(std::move(system), constraints);
+  const auto constrained = [&](LinearSystem system) {
+    fem::apply_dirichlet(system.matrix, system.rhs, constraints.dofs, constraints.values);
+    return system;
   };
-  Eigen::VectorXd next = solve_system(step_system(problem));
-  if (problem.convection && settings_.convection == ConvectionStep::implicit)
+  const auto factorise_and_solve = [&](const LinearSystem& system) {
+    ScopedTimer timer(timings.solve);
+    solver_.factorize(system.matrix, time_s_);
+    return solver_.solve(system.rhs);
+  };
+  Eigen::VectorXd next = factorise_and_solve(constrained(step_system(problem)));
+  if (problem.convection && is_implicit(settings_.convection))
     diagnostics_.nonlinear_iterations = iterate_implicit_step(
-        next, current_velocity_.size(), settings_.nonlinear, diagnostics_.time_s,
-        [&](const Eigen::VectorXd& iterate) { return solve_system(step_system(problem, iterate)); });
+        next, current_velocity_.size(), settings_.nonlinear, settings_.convection == ConvectionStep::implicit_modified,
+        diagnostics_.time_s, [&](const Eigen::VectorXd& iterate, bool factorise) {
+          const LinearSystem system = constrained(step_system(problem, iterate));
+          if (factorise) return factorise_and_solve(system);
+          ScopedTimer timer(timings.solve);
+          return corrected_iterate(system, iterate, solver_);
+        });
   return end_step(std::move(next));
 }
 
@@ -279,7 +295,7 @@ auto CutUnsteadyFlowSolver<dim, Coords>::boundary_force(std::string_view boundar
   if (const auto* weak = find_nitsche(problem.boundary_conditions, boundary))
     return nitsche_force(space(), problem_.parameters, solution_, *weak);
   // The residual of the system the step solved: around u* (semi-implicit) or the solution itself.
-  const bool implicit = settings_.convection == ConvectionStep::implicit;
+  const bool implicit = is_implicit(settings_.convection);
   const LinearSystem system =
       assemble_step(problem, implicit ? solution_ : stabilisation_velocity_, Linearisation::picard);
   const Eigen::VectorXd residual = system.matrix * solution_ - system.rhs;

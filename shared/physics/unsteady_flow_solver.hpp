@@ -78,22 +78,43 @@ enum class TimeScheme { bdf1, bdf2 };
 enum class ConvectionStep {
   semi_implicit,  ///< u* extrapolated from the previous steps: one linear system per step
   implicit,       ///< iterations on u^{n+1} (NonlinearSolverSettings: Picard or Newton)
+  /// The same iterations keeping a factorisation, at first the step's first one, while it converges:
+  /// each iterate is corrected by it for the residual there (modified Newton or Picard). Converges
+  /// linearly to the same u^{n+1}, at the cost of an assembly and a back-substitution per iteration.
+  implicit_modified,
 };
+
+/// Whether u^{n+1} is iterated for (ConvectionStep::implicit or implicit_modified).
+inline bool is_implicit(ConvectionStep convection) { return convection != ConvectionStep::semi_implicit; }
 
 struct TimeSteppingSettings {
   TimeScheme scheme = TimeScheme::bdf2;
   ConvectionStep convection = ConvectionStep::semi_implicit;
-  /// For ConvectionStep::implicit only.
+  /// For the implicit steps only.
   NonlinearSolverSettings nonlinear = {};
 };
 
+/// The next iterate of an implicit step from the last one: by a new factorisation of the step's
+/// system linearised there (`factorise`), or by corrected_iterate with the last factorisation.
+using NextIterate = std::function<Eigen::VectorXd(const Eigen::VectorXd& iterate, bool factorise)>;
+
 /// The Picard or Newton iterations of an implicit step: `solution` holds the first solution (of the
-/// system around the extrapolated velocity) and is replaced by `solve_around(solution)`, the next
-/// iterate, until ||u^{k+1} − u^k|| <= tolerance ||u^{k+1}|| on its first n_velocity entries.
-/// Returns the number of solves including the first; NumericalFailure at time_s if the iterations
-/// do not converge within settings.max_iterations solves.
+/// system around the extrapolated velocity) and is replaced by `next_iterate(solution, ...)` until
+/// ||u^{k+1} − u^k|| <= tolerance ||u^{k+1}|| on its first n_velocity entries. With
+/// keep_factorisation (ConvectionStep::implicit_modified) an iteration factorises only if the last
+/// factorisation stopped converging fast, else every one does. Returns the number of solves
+/// including the first; NumericalFailure at time_s if the iterations do not converge within
+/// settings.max_iterations solves.
 int iterate_implicit_step(Eigen::VectorXd& solution, Eigen::Index n_velocity, const NonlinearSolverSettings& settings,
-                          double time_s, const std::function<Eigen::VectorXd(const Eigen::VectorXd&)>& solve_around);
+                          bool keep_factorisation, double time_s, const NextIterate& next_iterate);
+
+/// The next iterate of a modified Newton (or Picard) step: `iterate` plus the correction that the
+/// kept factorisation gives for the residual rhs − A·iterate of `system`, the step's
+/// system linearised around `iterate` with its Dirichlet conditions applied (zero residual on the
+/// constrained rows, which the iterate satisfies). Newton's and Picard's linearisations both
+/// reproduce the nonlinear residual at their point, so the iteration's fixed point is u^{n+1}.
+Eigen::VectorXd corrected_iterate(const LinearSystem& system, const Eigen::VectorXd& iterate,
+                                  const fem::DirectSolver& factorisation);
 
 /// A body force density f(x, t) [N/m^3].
 template <int dim>
@@ -244,7 +265,6 @@ class CutUnsteadyFlowSolver {
   /// convection velocity; Newton: the iterate), CIP scales on stabilisation_velocity_.
   LinearSystem assemble_step(const FlowProblem<dim>& problem, const Eigen::VectorXd& convective,
                              Linearisation linearisation) const;
-  Eigen::VectorXd solve(LinearSystem system, const DirichletConstraints& constraints);
   double consistent_net_outflow() const;
 
   const mesh::SimplexMesh<dim>* background_;

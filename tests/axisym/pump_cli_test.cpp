@@ -10,8 +10,9 @@
 //     time series up to the failure is kept, as is a fields.pvd listing the levels written before it;
 //   - the mean outflow of every period is in summary.json, the last one being the run's Q, and a note
 //     says when the last two differ by more than 5 % (two coarse periods from rest);
-//   - implicit convection (numerics.convection newton or picard) solves each step's nonlinear system:
-//     both give the same flow, Newton in fewer solves per step (reported in summary.json);
+//   - implicit convection (numerics.convection newton, picard or modified_newton) solves each step's
+//     nonlinear system: all give the same flow, Newton in fewer solves per step than Picard (reported
+//     in summary.json);
 //   - a bad value exits 2 before anything is written.
 #include "../cli/cli_harness.hpp"
 
@@ -68,7 +69,7 @@ TEST(PumpRun, ReportsTheFlowOfEveryPeriodAndWhetherItHasSettled) {
   EXPECT_EQ(result.out.find("The flow has not settled") == std::string::npos, settled) << result.out;
 }
 
-TEST(PumpRun, ImplicitConvectionGivesTheSameFlowByNewtonOrPicard) {
+TEST(PumpRun, ImplicitConvectionGivesTheSameFlowByNewtonPicardOrModifiedNewton) {
   const auto run = [](const std::string& convection) {
     const fs::path folder = scratch(), output = folder / "out";
     const Result result =
@@ -80,12 +81,14 @@ TEST(PumpRun, ImplicitConvectionGivesTheSameFlowByNewtonOrPicard) {
     EXPECT_EQ(result.exit_code, 0) << result.err;
     return nlohmann::json::parse(slurp(output / "summary.json"));
   };
-  const auto semi = run("semi_implicit"), newton = run("newton"), picard = run("picard");
+  const auto semi = run("semi_implicit"), newton = run("newton"), picard = run("picard"),
+             modified = run("modified_newton");
   const auto solves = [](const nlohmann::json& summary) { return summary["linear_solves_per_step"]["mean"].get<double>(); };
   EXPECT_EQ(solves(semi), 1.0);
   EXPECT_LT(solves(newton), solves(picard));
-  const double q_newton = newton["flow_rate_l_min"].get<double>(), q_picard = picard["flow_rate_l_min"].get<double>();
-  EXPECT_NEAR(q_picard, q_newton, 1e-7 * std::abs(q_newton));
+  const double q_newton = newton["flow_rate_l_min"].get<double>();
+  for (const nlohmann::json* other : {&picard, &modified})
+    EXPECT_NEAR((*other)["flow_rate_l_min"].get<double>(), q_newton, 1e-7 * std::abs(q_newton));
   // the implicit step is another scheme: its flow differs from the semi-implicit one by O(dt)
   EXPECT_GT(std::abs(semi["flow_rate_l_min"].get<double>() - q_newton), 1e-4 * std::abs(q_newton));
 }

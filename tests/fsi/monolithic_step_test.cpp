@@ -175,7 +175,8 @@ TEST(MonolithicFsiStep, GmresWithBlockGaussSeidelReachesTheDirectSolutionIn3D) {
 // Flow driven through a channel (no-slip top and bottom, Δp from left to right, Re about 100 on the
 // block) past the elastic block from rest, 4 steps at a Courant number of about 1: the convection
 // matters, so the semi-implicit step and the implicit one differ, and the implicit step, solved by
-// Newton or by Picard iterations, is one nonlinear system with one solution.
+// Newton or by Picard iterations or by Newton with the factorisation kept (modified Newton), is one
+// nonlinear system with one solution.
 struct ChannelRun {
   Eigen::VectorXd flow, displacement;
   int most_solves = 0;  ///< in a step
@@ -206,21 +207,25 @@ ChannelRun drive_channel_past_block(FsiSettings settings) {
 }
 
 TEST(MonolithicFsiStep, ImplicitConvectionIsOneNonlinearStepWhetherNewtonOrPicardSolvesIt) {
-  using physics::Linearisation;
-  const auto implicit = [](Linearisation linearisation) {
-    return FsiSettings{.convection = physics::ConvectionStep::implicit,
+  using physics::ConvectionStep, physics::Linearisation;
+  const auto implicit = [](Linearisation linearisation, ConvectionStep convection = ConvectionStep::implicit) {
+    return FsiSettings{.convection = convection,
                        .nonlinear = {.linearisation = linearisation, .max_iterations = 60, .tolerance = 1e-11}};
   };
   const ChannelRun semi = drive_channel_past_block({});
   const ChannelRun newton = drive_channel_past_block(implicit(Linearisation::newton));
   const ChannelRun picard = drive_channel_past_block(implicit(Linearisation::picard));
+  const ChannelRun modified =
+      drive_channel_past_block(implicit(Linearisation::newton, ConvectionStep::implicit_modified));
   const auto relative = [](const Eigen::VectorXd& a, const Eigen::VectorXd& b) { return (a - b).norm() / b.norm(); };
   EXPECT_EQ(semi.most_solves, 1);
   EXPECT_GT(relative(semi.flow, newton.flow), 1e-3) << "the convection does not matter in this scene";
-  EXPECT_LT(relative(picard.flow, newton.flow), 1e-9);
-  EXPECT_LT(relative(picard.displacement, newton.displacement), 1e-9);
-  std::printf("solves per step: Newton %d, Picard %d; semi-implicit vs implicit flow %.2e\n", newton.most_solves,
-              picard.most_solves, relative(semi.flow, newton.flow));
+  for (const ChannelRun* other : {&picard, &modified}) {
+    EXPECT_LT(relative(other->flow, newton.flow), 1e-9);
+    EXPECT_LT(relative(other->displacement, newton.displacement), 1e-9);
+  }
+  std::printf("solves per step: Newton %d, Picard %d, modified Newton %d; semi-implicit vs implicit flow %.2e\n",
+              newton.most_solves, picard.most_solves, modified.most_solves, relative(semi.flow, newton.flow));
   EXPECT_LT(newton.most_solves, picard.most_solves);  // quadratic against linear convergence
 }
 

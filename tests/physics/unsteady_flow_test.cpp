@@ -136,7 +136,9 @@ TYPED_TEST(UnsteadyFlowExactness, LinearInTimeUniformFlowAroundABodyMovingWithIt
   std::vector<Variant> variants = {{TimeScheme::bdf2, ConvectionStep::semi_implicit}};
   if (S::all_variants)
     variants.insert(variants.end(),
-                    {{TimeScheme::bdf1, ConvectionStep::semi_implicit}, {TimeScheme::bdf2, ConvectionStep::implicit}});
+                    {{TimeScheme::bdf1, ConvectionStep::semi_implicit},
+                     {TimeScheme::bdf2, ConvectionStep::implicit},
+                     {TimeScheme::bdf2, ConvectionStep::implicit_modified}});
   for (const Variant variant : variants) {
     CutUnsteadyFlowSolver<dim, TypeParam> solver(background, {body, [&](double t) { body->set_time(t); }}, problem,
                                                  {.scheme = variant.scheme, .convection = variant.convection});
