@@ -14,12 +14,14 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <numbers>
+#include <numeric>
 #include <optional>
 #include <utility>
 
@@ -105,6 +107,26 @@ std::optional<std::string> unsettled_flow_note(const json& flow_per_period) {
                      last, before, 100 * settled_tolerance);
 }
 
+/// The flow over the later half of the periods (the last ceil(n/2) of n, counted from 1): the
+/// settled flow of the pump still scatters from period to period (flat design at H = 50: 1.5-2.2
+/// l/min over periods 6-10, axisym/README.md), and the mean of those periods moves far less than
+/// the last period's Q when the run is perturbed (0.5 % against 4 % for a 3e-7 mm change of the
+/// flanges).
+struct LaterPeriods {
+  std::size_t first = 0, last = 0;
+  double mean = 0.0, min = 0.0, max = 0.0;
+};
+
+LaterPeriods later_periods(std::span<const double> flow_per_period) {
+  const auto later = flow_per_period.subspan(flow_per_period.size() / 2);
+  const auto [low, high] = std::minmax_element(later.begin(), later.end());
+  return {.first = flow_per_period.size() - later.size() + 1,
+          .last = flow_per_period.size(),
+          .mean = std::accumulate(later.begin(), later.end(), 0.0) / double(later.size()),
+          .min = *low,
+          .max = *high};
+}
+
 json pump_summary(std::span<const pump::PumpSample> samples, std::span<const pump::BloodDamageSample<2>> blood_damage,
                   const pump::CrossSection& section, const PumpCase& settings) {
   const pump::PeriodBalance balance = pump::last_period_balance(samples, settings.operating_point.period_s());
@@ -118,8 +140,12 @@ json pump_summary(std::span<const pump::PumpSample> samples, std::span<const pum
   }
   std::vector<double> per_period = pump::mean_outlet_flow_per_period(samples, settings.operating_point.period_s());
   for (double& q : per_period) q *= to_l_min;
+  const LaterPeriods later = later_periods(per_period);
   return {{"flow_rate_l_min", to_l_min * balance.mean_outlet_flow_m3_s},
           {"flow_rate_per_period_l_min", per_period},
+          {"flow_rate_later_periods_mean_l_min", later.mean},
+          {"flow_rate_later_periods",
+           {{"periods", {later.first, later.last}}, {"min_l_min", later.min}, {"max_l_min", later.max}}},
           {"inlet_flow_rate_l_min", to_l_min * balance.mean_inlet_flow_m3_s},
           {"hydraulic_power_W", balance.mean_outlet_flow_m3_s * settings.operating_point.head_Pa},
           {"last_period_s", {balance.start_s, balance.end_s}},

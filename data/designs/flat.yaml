@@ -9,14 +9,14 @@ outlet:            # axial outlet channel r <= radius, from the outlet boundary 
   radius: 4
   z: 0
 lower_flange:      # cone from (outlet radius, inner_z) to (cone_outer_radius, outer_z), then flat at outer_z
-  inner_z: 12.169117647 # CALIBRATED (see membrane): the proposal's 12.5 and 10.5 lowered with the thicker
+  inner_z: 12.186764706 # CALIBRATED (see membrane): the proposal's 12.5 and 10.5 lowered with the thicker
   cone_outer_radius: 22 # membrane's lower surface, so that the gaps at rest stay the proposal's
-  outer_z: 9.375
+  outer_z: 9.435
 upper_flange:      # the stator's lower face: the cone through (inner_radius, inner_z) and (outer_radius, outer_z),
   inner_radius: 4  # extended to the axis and cut by the stator's side
-  inner_z: 15.830882353 # CALIBRATED: the proposal's 15.5 and 17.5 raised with the membrane's upper surface
+  inner_z: 15.813235294 # CALIBRATED: the proposal's 15.5 and 17.5 raised with the membrane's upper surface
   outer_radius: 22
-  outer_z: 18.625
+  outer_z: 18.565
 housing:           # inner wall r = inner_radius from the flat part of the lower flange up to top_z
   inner_radius: 26
   top_z: 44
@@ -35,21 +35,21 @@ magnet_ring:       # rigid, moving; clearance to the stator = inner_radius - sta
   corner_radius: 0 # the proposal gives sharp corners for the flat design's ring
 membrane:          # disc with a central orifice; thickness linear in r from the tip to the rim
   # CALIBRATED (issue 6 item 7, axisym/README.md "Calibration"): the one fitted scale is the membrane
-  # thickness, the proposal's 0.5 (tip) to 1.5 (rim) times s = 2.5, with the flanges moved out by the
+  # thickness, the proposal's 0.5 (tip) to 1.5 (rim) times s = 2.42, with the flanges moved out by the
   # growth of each half-thickness so that the gaps at rest stay the proposal's (1.36 mm at the tip,
-  # 2.75 mm at the rim). With s = 2.5 the axisymmetric model (default mesh, 8 periods) pumps 1.51 and
-  # 1.18 l/min at H = 50 and 55 mmHg, 120 Hz, 1.06 mm: -17 % and +8 % of the in-vitro points (its H-Q
-  # curve is flatter than the bench's; no s brings both within 15 %).
+  # 2.75 mm at the rim). With s = 2.42 the axisymmetric model (data/cases/pump/flat-default.yaml:
+  # default mesh, Newmark + BDF2 with implicit convection, 84 steps per period, 10 periods) pumps
+  # 1.64 and 1.16 l/min at H = 50 and 55 mmHg, 120 Hz, 1.06 mm: -11 % and +7 % of the in-vitro points.
   # The proposal's membrane (s = 1) flaps against the flanges at that operating point.
   # scripts/flat-calibration.sh OUTDIR s... reproduces the fit.
   inner_radius: 5
   outer_radius: 22
   mid_z: 14
-  thickness_inner: 1.25
-  thickness_outer: 3.75
+  thickness_inner: 1.21
+  thickness_outer: 3.63
 holder:            # rigid, moves with the ring; its inner face r = membrane.outer_radius is bonded to the rim
   shape: annulus   # CALIBRATED: 0.25 proud of the thicker rim on both sides, as in the proposal
   inner_radius: 22
   outer_radius: 24
-  bottom_z: 11.875
-  top_z: 16.125
+  bottom_z: 11.935
+  top_z: 16.065

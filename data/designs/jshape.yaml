@@ -10,14 +10,14 @@ outlet:
   radius: 4
   z: 0
 lower_flange:      # as in the (calibrated) flat design
-  inner_z: 12.169117647
+  inner_z: 12.186764706
   cone_outer_radius: 22
-  outer_z: 9.375
+  outer_z: 9.435
 upper_flange:      # as in the (calibrated) flat design
   inner_radius: 4
-  inner_z: 15.830882353
+  inner_z: 15.813235294
   outer_radius: 22
-  outer_z: 18.625
+  outer_z: 18.565
 housing:
   inner_radius: 27
   top_z: 48
@@ -39,13 +39,13 @@ membrane:
   outer_radius: 22
   mid_z: 14
   # The flat design's membrane, whose thickness is the one scale fitted to the flat pump's in-vitro
-  # points (flat.yaml, axisym/README.md "Calibration"): the proposal's 0.5-1.5 mm times 2.5. The
+  # points (flat.yaml, axisym/README.md "Calibration"): the proposal's 0.5-1.5 mm times 2.42. The
   # J-shape takes it as the proposal says ("same membrane and flanges"); nothing is fitted to it.
-  thickness_inner: 1.25
-  thickness_outer: 3.75
+  thickness_inner: 1.21
+  thickness_outer: 3.63
 holder:
   # A wall inner_radius <= r <= outer_radius rising from the membrane rim (mid-plane z = 14) to the
-  # ring's lower face top_z = 32: 18 mm high. Its foot has the rim's thickness (3.75) and is bonded to
+  # ring's lower face top_z = 32: 18 mm high. Its foot has the rim's thickness (3.63) and is bonded to
   # the rim edge r = 22; the J's bend joins foot and wall with two arcs.
   # ADJUSTED: the proposal asks for a bend of radius 2. With the wall's outer face at r = 23.5 and the
   # membrane rim at r = 22, an outer (convex) arc of radius R starts at r = 23.5 - R, inside the

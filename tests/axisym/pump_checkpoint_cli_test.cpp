@@ -27,7 +27,7 @@ namespace fs = std::filesystem;
 using namespace cli_testing;
 using nlohmann::json;
 
-const std::string fast_flat_case = source("data/cases/pump/flat-default.yaml") +
+const std::string fast_flat_case = source("data/cases/pump/flat-screening.yaml") +
                                    " --set numerics.periods=1 --set operating_point.stroke_mm=0.5 --set mesh.refinement=0.6 "
                                    "--set numerics.steps_per_period=16";
 

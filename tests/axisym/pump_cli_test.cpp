@@ -8,8 +8,9 @@
 //   - with contact off at a 3 mm stroke (the holder alone moves 1.5 mm, beyond the 1.36 mm gap at the
 //     membrane tip) the membrane crosses a flange: exit 3, the diagnostic names the wall, and the
 //     time series up to the failure is kept, as is a fields.pvd listing the levels written before it;
-//   - the mean outflow of every period is in summary.json, the last one being the run's Q, and a note
-//     says when the last two differ by more than 5 % (two coarse periods from rest);
+//   - the mean outflow of every period is in summary.json, the last one being the run's Q, with the
+//     mean and range of the later half of the periods, and a note says when the last two differ by
+//     more than 5 % (three coarse periods from rest);
 //   - implicit convection (numerics.convection newton, picard or modified_newton) solves each step's
 //     nonlinear system: all give the same flow, Newton in fewer solves per step than Picard (reported
 //     in summary.json);
@@ -29,7 +30,7 @@ namespace {
 namespace fs = std::filesystem;
 using namespace cli_testing;
 
-const std::string flat_case = source("data/cases/pump/flat-default.yaml") + " --set mesh.refinement=0.6";
+const std::string flat_case = source("data/cases/pump/flat-screening.yaml") + " --set mesh.refinement=0.6";
 
 struct PvdDataSet {
   double time_s;
@@ -52,19 +53,26 @@ int rows(const fs::path& csv) {
 }
 
 TEST(PumpRun, ReportsTheFlowOfEveryPeriodAndWhetherItHasSettled) {
-  // Two coarse periods from rest (12 steps each): the per-period flows, the last of which is the
-  // run's Q, and the note on settling exactly when the two differ by more than 5 %.
+  // Three coarse periods from rest (12 steps each): the per-period flows, the last of which is the
+  // run's Q, the mean and range of the later half (periods 2 and 3), and the note on settling
+  // exactly when the last two differ by more than 5 %.
   const fs::path folder = scratch(), output = folder / "out";
-  const Result result = wmbp("run " + source("data/cases/pump/flat-default.yaml") +
-                                 " --set mesh.refinement=0.5 --set numerics.periods=2 --set numerics.steps_per_period=12"
+  const Result result = wmbp("run " + source("data/cases/pump/flat-screening.yaml") +
+                                 " --set mesh.refinement=0.5 --set numerics.periods=3 --set numerics.steps_per_period=12"
                                  " --set operating_point.stroke_mm=0.5 --set output.fields_every=0 -o " + output.string(),
                              folder);
   ASSERT_EQ(result.exit_code, 0) << result.err;
   const auto summary = nlohmann::json::parse(slurp(output / "summary.json"));
   const auto& per_period = summary["flow_rate_per_period_l_min"];
-  ASSERT_EQ(per_period.size(), 2u);
-  const double last = per_period[1].get<double>(), before = per_period[0].get<double>();
+  ASSERT_EQ(per_period.size(), 3u);
+  const double last = per_period[2].get<double>(), before = per_period[1].get<double>();
   EXPECT_EQ(last, summary["flow_rate_l_min"].get<double>());
+  EXPECT_NEAR(summary["flow_rate_later_periods_mean_l_min"].get<double>(), 0.5 * (last + before),
+              1e-12 * std::abs(last + before));
+  const auto& later = summary["flow_rate_later_periods"];
+  EXPECT_EQ(later["periods"], nlohmann::json({2, 3}));
+  EXPECT_EQ(later["min_l_min"].get<double>(), std::min(last, before));
+  EXPECT_EQ(later["max_l_min"].get<double>(), std::max(last, before));
   const bool settled = std::abs(last - before) <= 0.05 * std::abs(last);
   EXPECT_EQ(result.out.find("The flow has not settled") == std::string::npos, settled) << result.out;
 }
@@ -73,7 +81,7 @@ TEST(PumpRun, ImplicitConvectionGivesTheSameFlowByNewtonPicardOrModifiedNewton) 
   const auto run = [](const std::string& convection) {
     const fs::path folder = scratch(), output = folder / "out";
     const Result result =
-        wmbp("run " + source("data/cases/pump/flat-default.yaml") +
+        wmbp("run " + source("data/cases/pump/flat-screening.yaml") +
                  " --set mesh.refinement=0.5 --set numerics.periods=1 --set numerics.steps_per_period=12"
                  " --set operating_point.stroke_mm=0.5 --set output.fields_every=0 --set numerics.convection_tolerance=1e-10"
                  " --set numerics.convection=" + convection + " -o " + output.string(),

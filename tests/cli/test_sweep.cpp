@@ -234,7 +234,7 @@ TEST(Sweep, InterruptStopsTheRunningPointsAndKeepsTheFinishedOnes) {
 /// The flat pump at H = 50 and 60 mmHg, one period of 12 steps on meshes twice as coarse, at a small
 /// stroke (a few seconds a point): the H-Q data path end to end, not the pump's performance.
 Result quick_pump_head_sweep(const std::string& options, const fs::path& out, const fs::path& folder) {
-  return wmbp("sweep " + source("data/cases/pump/flat-default.yaml") + options +
+  return wmbp("sweep " + source("data/cases/pump/flat-screening.yaml") + options +
                   " --set numerics.periods=1 --set numerics.steps_per_period=12 --set mesh.refinement=0.5"
                   " --set operating_point.stroke_mm=0.5 --vary operating_point.H_mmHg=50,60 -o " + out.string(),
               folder);
