@@ -60,7 +60,7 @@ void declare_pump_keys(config::Schema& schema) {
        .choices = {"semi_implicit", "newton", "picard", "modified_newton"},
        .doc = "convection in each step: extrapolated from the last levels, one linear system (the thesis), or "
               "implicit by Newton or Picard iterations inside the monolithic step, or by Newton iterations "
-              "that keep the step's first factorisation (modified Newton: the same flow, fewer factorisations)"});
+              "that keep a factorisation while it converges (modified Newton: the same flow, fewer factorisations)"});
   add(real("numerics.convection_tolerance", "", 1.0, numerics.nonlinear.tolerance, {0.0, 1e-2, true, false},
            "implicit convection: iterations stop when the relative velocity update is below this"));
   add(real("penalties.gamma_v", "", 1.0, penalties.velocity_jump, Range::non_negative(), "CIP on grad u jumps, Eq. (3.32)"));

@@ -97,7 +97,7 @@ struct FsiSettings {
   /// Semi-implicit: the convection velocity extrapolated from the previous levels, one linear
   /// system per step (the thesis). Implicit: Picard or Newton iterations on the flow of the new
   /// level inside the monolithic step (`nonlinear`), the geometry and the coupling held fixed;
-  /// implicit_modified keeps the first factorisation of the step (with the direct solver).
+  /// implicit_modified keeps a factorisation while it converges (with the direct solver).
   physics::ConvectionStep convection = physics::ConvectionStep::semi_implicit;
   physics::NonlinearSolverSettings nonlinear = {};
 };

@@ -37,7 +37,8 @@ int iterate_implicit_step(Eigen::VectorXd& solution, Eigen::Index n_velocity, co
   // A kept factorisation serves while it shrinks the update at least this much per iteration. The
   // first one (u*'s linearisation) does so on most steps of the pump; where the flow turns within
   // the step it stalls and the iterations diverge, and a new linearisation is needed (measured on
-  // the flat pump, 84 steps per period: 1.2 factorisations and 6 iterations per step at 0.3).
+  // the flat pump, 84 steps per period, tolerance 1e-6: 1.2 factorisations and 6 iterations per
+  // step at 0.3).
   constexpr double kContraction = 0.3;
   double update = 0.0, previous_update = std::numeric_limits<double>::infinity();
   bool factorise = !keep_factorisation;

@@ -14,7 +14,7 @@ add_dependencies(axisym_pump_cli_test wmbp)
 # Checkpoint, interruption and resume of `wmbp run` (one fast period several times, ~1 min).
 wmbp_add_test(axisym_pump_checkpoint_cli_test SOURCES pump_checkpoint_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(axisym_pump_checkpoint_cli_test wmbp)
-# The README's main job, the calibrated flat design's H-Q sweep, against the in-vitro points (~25 min).
+# The README's main job, the calibrated flat design's H-Q sweep, against the in-vitro points (~20 min).
 wmbp_add_test(axisym_flat_hq_verification_test SOURCES flat_hq_verification_test.cpp LIBS nlohmann_json::nlohmann_json
               LABELS verification)
 add_dependencies(axisym_flat_hq_verification_test wmbp)

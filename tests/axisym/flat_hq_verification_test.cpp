@@ -1,4 +1,4 @@
-// The README's main job as a verification case (ctest label `verification`, about 25 min on 2 cores):
+// The README's main job as a verification case (ctest label `verification`, about 20 min on 2 cores):
 // the calibrated flat design's H-Q sweep at the in-vitro operating point (120 Hz, 1.06 mm; default
 // mesh, Newmark + BDF2 with implicit convection, 84 steps per period, 10 periods),
 // `wmbp sweep data/cases/pump/flat-default.yaml --vary operating_point.H_mmHg=50,55,60`:

@@ -72,7 +72,7 @@ TEST(MeshCommandUserGeometry, MissingGroupExitsTwoNamingGroupAndFile) {
 TEST(MeshCommandInput, BadDesignFileExitsTwoWithFileLineAndKey) {
   const fs::path folder = scratch();
   std::string design = slurp(source("data/designs/flat.yaml"));
-  design.replace(design.find("thickness_inner: 1.25"), 21, "thickness_inner: -1");
+  design.replace(design.find("thickness_inner: 1.21"), 21, "thickness_inner: -1");
   std::ofstream(folder / "bad-design.yaml") << design;
   std::ofstream(folder / "case.yaml") << "name: bad\nmodel: axisym\ndesign: bad-design.yaml\n";
   const Result result = wmbp("mesh " + (folder / "case.yaml").string() + " -o " + (folder / "out").string(), folder);

@@ -92,11 +92,12 @@ TEST(UserGeometry, MshFileGivesBackItsMeshesAndTheParametricFlowRate) {
   // design's to rounding, the rectangles boxes again.
   EXPECT_NEAR(user.outline.area(), parametric.outline.area(), 1e-12 * parametric.outline.area());
   EXPECT_NEAR(user.fluid_volume, parametric.fluid_volume, 1e-12 * parametric.fluid_volume);
+  // (To the rounding of the .msh file's coordinates: 11.935 mm is not a binary fraction.)
   ASSERT_TRUE(user.ring_box && user.holder_box);
-  EXPECT_EQ(user.ring_box->lower, parametric.ring_box->lower);
-  EXPECT_EQ(user.ring_box->upper, parametric.ring_box->upper);
-  EXPECT_EQ(user.holder_box->lower, parametric.holder_box->lower);
-  EXPECT_EQ(user.holder_box->upper, parametric.holder_box->upper);
+  EXPECT_LT((user.ring_box->lower - parametric.ring_box->lower).norm(), 1e-17);
+  EXPECT_LT((user.ring_box->upper - parametric.ring_box->upper).norm(), 1e-17);
+  EXPECT_LT((user.holder_box->lower - parametric.holder_box->lower).norm(), 1e-17);
+  EXPECT_LT((user.holder_box->upper - parametric.holder_box->upper).norm(), 1e-17);
 
   const double q_parametric = one_period_flow_rate(parametric, background, membrane);
   const double q_user = one_period_flow_rate(user, user_background, user_membrane);

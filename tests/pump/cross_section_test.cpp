@@ -63,11 +63,11 @@ TEST(CrossSection, RoundedStatorCornersGiveBackLessThanTwoSquareCornerPieces) {
 
 TEST(CrossSection, FlatDesignVolumesAgainstTheThesisChamber) {
   // The thesis gives the pump chamber's cylindrical body as ~75 cm³. The illustrative flat design's
-  // cylinder inside the housing wall (r = 26 mm, from the lower flange's flat part at z = 9.375 up
-  // to 44, stator included) is π 26² 34.625 mm³ = 73.5 cm³, 2 % short of 75; the fluid outline
+  // cylinder inside the housing wall (r = 26 mm, from the lower flange's flat part at z = 9.435 up
+  // to 44, stator included) is π 26² 34.565 mm³ = 73.4 cm³, 2 % short of 75; the fluid outline
   // (without the stator) encloses about 50 cm³.
   const CrossSection section = cross_section(load_design(designs / "flat.yaml"));
-  EXPECT_NEAR(section.housing_volume / cm3, pi * 26 * 26 * (44 - 9.375) / 1000, 1e-9);
+  EXPECT_NEAR(section.housing_volume / cm3, pi * 26 * 26 * (44 - 9.435) / 1000, 1e-9);
   EXPECT_NEAR(section.housing_volume / cm3, 75.0, 0.03 * 75.0);
   EXPECT_NEAR(section.chamber_volume / cm3, 50.0, 1.0);
   EXPECT_NEAR(section.fluid_volume, section.chamber_volume - section.membrane_volume - section.holder_volume -
@@ -76,8 +76,8 @@ TEST(CrossSection, FlatDesignVolumesAgainstTheThesisChamber) {
 
 TEST(CrossSection, GapsAtTipAndRimFollowFromTheDesignNumbers) {
   // The proposal's gaps, kept by the calibration that thickened the membrane (flat.yaml): tip r = 5,
-  // faces at 14 ± 0.625, flanges at 12.5 - 1/9 - 0.375 and 15.5 + 1/9 + 0.375: gap 1.25 + 1/9; rim
-  // r = 22, faces at 14 ± 1.875, lower flange 9.375, upper cone (extended) 18.625: gap 2.75. The
+  // faces at 14 ± 0.605, flanges at 12.5 - 1/9 - 0.355 and 15.5 + 1/9 + 0.355: gap 1.25 + 1/9; rim
+  // r = 22, faces at 14 ± 1.815, lower flange 9.435, upper cone (extended) 18.565: gap 2.75. The
   // flange heights are written to 1e-9 mm.
   for (const char* name : {"flat.yaml", "jshape.yaml"}) {
     const CrossSection section = cross_section(load_design(designs / name));
@@ -92,10 +92,10 @@ TEST(CrossSection, GapsAtTipAndRimFollowFromTheDesignNumbers) {
 
 TEST(CrossSection, MembraneIsATaperedAnnulusBondedAtItsRim) {
   const CrossSection section = cross_section(load_design(designs / "flat.yaml"));
-  // Volume of revolution of the trapezoid: 2π ∫_5^22 t(r) r dr with t = 2.5 (0.5 + (r - 5)/17) [mm].
-  const auto primitive = [](double r) { return 2.5 * ((0.5 - 5.0 / 17.0) * r * r / 2 + r * r * r / 51.0); };
+  // Volume of revolution of the trapezoid: 2π ∫_5^22 t(r) r dr with t = 2.42 (0.5 + (r - 5)/17) [mm].
+  const auto primitive = [](double r) { return 2.42 * ((0.5 - 5.0 / 17.0) * r * r / 2 + r * r * r / 51.0); };
   EXPECT_NEAR(section.membrane_volume / mm3, 2 * pi * (primitive(22) - primitive(5)), 1e-9);
-  EXPECT_NEAR(section.membrane.area(), (1.25 + 3.75) / 2 * 17 * 1e-6, 1e-18);
+  EXPECT_NEAR(section.membrane.area(), (1.21 + 3.63) / 2 * 17 * 1e-6, 1e-18);
   int holder_edges = 0;
   for (std::size_t k = 0; k < section.membrane.vertices.size(); ++k) {
     if (section.membrane.edge_tags[k] != EdgeTag::holder) continue;
@@ -104,7 +104,7 @@ TEST(CrossSection, MembraneIsATaperedAnnulusBondedAtItsRim) {
     const auto& b = section.membrane.vertices[(k + 1) % section.membrane.vertices.size()];
     EXPECT_DOUBLE_EQ(a[0], 22e-3);
     EXPECT_DOUBLE_EQ(b[0], 22e-3);
-    EXPECT_NEAR(std::abs(b[1] - a[1]), 3.75e-3, 1e-15);
+    EXPECT_NEAR(std::abs(b[1] - a[1]), 3.63e-3, 1e-15);
   }
   EXPECT_EQ(holder_edges, 1);
   EXPECT_NEAR(section.membrane_points.leading_edge[0], 5e-3, 1e-15);
@@ -135,17 +135,17 @@ TEST(CrossSection, JHolderIsBondedToTheRimAndRisesToTheRing) {
   EXPECT_NEAR(holder->value(Point<2>(23e-3, 25e-3)), -0.5e-3, 1e-12);
   EXPECT_NEAR(holder->value(Point<2>(21e-3, 25e-3)), 1.5e-3, 1e-12);
   EXPECT_NEAR(holder->value(Point<2>(25e-3, 25e-3)), 1.5e-3, 1e-12);
-  // The inner fillet: centre (22, rim top 15.875 + 0.5), radius 0.5.
-  EXPECT_NEAR(holder->value(Point<2>(22e-3, 16.375e-3)), 0.5e-3, 0.01 * 0.5e-3);
+  // The inner fillet: centre (22, rim top 15.815 + 0.5), radius 0.5.
+  EXPECT_NEAR(holder->value(Point<2>(22e-3, 16.315e-3)), 0.5e-3, 0.01 * 0.5e-3);
   // The wall's top is the ring's lower face.
   double top = 0.0;
   for (const auto& p : section.holder) top = std::max(top, p[1]);
   EXPECT_DOUBLE_EQ(top, section.ring_box->lower[1]);
   // Area, the polyline's of the arcs aside, within 1 %: the outer arc's quarter disc (radius 1.5
-  // about (22, z_c), z_c = rim bottom 12.125 + 1.5), the wall 1 x (32 - z_c) above it, the foot's
-  // strip 22 <= r <= 22.5 from z_c to the rim top 15.875, and the fillet's 0.5² (1 - π/4).
-  const double z_c = 12.125 + 1.5;
-  const double wall = 1.0 * (32.0 - z_c) + 0.5 * (15.875 - z_c);
+  // about (22, z_c), z_c = rim bottom 12.185 + 1.5), the wall 1 x (32 - z_c) above it, the foot's
+  // strip 22 <= r <= 22.5 from z_c to the rim top 15.815, and the fillet's 0.5² (1 - π/4).
+  const double z_c = 12.185 + 1.5;
+  const double wall = 1.0 * (32.0 - z_c) + 0.5 * (15.815 - z_c);
   const double bend = pi / 4 * 1.5 * 1.5 + 0.5 * 0.5 * (1 - pi / 4);
   const double area_mm2 = levelset::enclosed_measure(levelset::closed_polygon(section.holder)) * 1e6;
   EXPECT_NEAR(area_mm2, wall + bend, 0.01 * (wall + bend));
@@ -166,15 +166,15 @@ TEST(CrossSection, OutlineEdgesCarryTheirTags) {
       case EdgeTag::outlet: outlet_length += length; EXPECT_DOUBLE_EQ(a[1], 0.0); break;
       case EdgeTag::axis: axis_length += length; EXPECT_EQ(a[0], 0.0); EXPECT_EQ(b[0], 0.0); break;
       case EdgeTag::upper_flange: EXPECT_LE(std::max(a[0], b[0]), 19e-3 + 1e-15); break;
-      case EdgeTag::lower_flange: EXPECT_LE(std::max(a[1], b[1]), 12.169117647e-3 + 1e-15); break;
+      case EdgeTag::lower_flange: EXPECT_LE(std::max(a[1], b[1]), 12.186764706e-3 + 1e-15); break;
       default: break;
     }
   }
   EXPECT_NEAR(inlet_length, 6e-3, 1e-15);
   EXPECT_NEAR(outlet_length, 4e-3, 1e-15);
   // The axis: below the stator (0 to the upper flange at r = 0, the proposal's 15.5 - 4/9 raised by
-  // 0.75 t0(0) = 0.75 (0.5 - 5/17)) and above it (38 to 54).
-  EXPECT_NEAR(axis_length, (15.5 - 4.0 / 9.0 + 0.75 * (0.5 - 5.0 / 17.0)) * 1e-3 + 16e-3, 1e-12);
+  // (s - 1) t0(0) / 2 = 0.71 (0.5 - 5/17)) and above it (38 to 54).
+  EXPECT_NEAR(axis_length, (15.5 - 4.0 / 9.0 + 0.71 * (0.5 - 5.0 / 17.0)) * 1e-3 + 16e-3, 1e-12);
 }
 
 }  // namespace

@@ -54,23 +54,25 @@ std::string load_error(const std::filesystem::path& file) {
 }
 
 TEST(Design, FlatDesignHasTheIllustrativeNumbers) {
+  // The calibrated membrane (flat.yaml, axisym/README.md "Calibration"): the proposal's 0.5-1.5 mm,
+  // t0(r) = 0.5 + (r - 5)/17, times s; the flanges moved out by (s - 1) t0(r) / 2.
+  constexpr double s = 2.42;
   const Design d = load_design(designs / "flat.yaml");
   EXPECT_EQ(d.outlet.radius, 4.0);
-  // The proposal's 12.5, lowered with the calibrated membrane's lower face (flat.yaml).
-  EXPECT_NEAR(d.lower_flange.inner_z, 12.5 - 0.75 * (0.5 - 1.0 / 17.0), 1e-9);
+  // The proposal's 12.5, lowered with the calibrated membrane's lower face.
+  EXPECT_NEAR(d.lower_flange.inner_z, 12.5 - (s - 1) / 2 * (0.5 - 1.0 / 17.0), 1e-9);
   EXPECT_EQ(d.housing.inner_radius, 26.0);
   EXPECT_EQ(d.stator.top_z, 38.0);
   EXPECT_EQ(d.magnet_ring.inner_radius - d.stator.radius, 0.5);
-  // The calibrated membrane: the proposal's 0.5-1.5 mm, t0(r) = 0.5 + (r - 5)/17, times 2.5.
   const auto proposal_thickness = [](double r) { return 0.5 + (r - 5.0) / 17.0; };
-  EXPECT_EQ(d.membrane.thickness_inner, 2.5 * 0.5);
-  EXPECT_EQ(d.membrane.thickness_outer, 2.5 * 1.5);
-  EXPECT_NEAR(d.membrane.thickness_at(13.5), 2.5 * proposal_thickness(13.5), 1e-12);
+  EXPECT_NEAR(d.membrane.thickness_inner, s * 0.5, 1e-12);
+  EXPECT_NEAR(d.membrane.thickness_outer, s * 1.5, 1e-12);
+  EXPECT_NEAR(d.membrane.thickness_at(13.5), s * proposal_thickness(13.5), 1e-12);
   EXPECT_EQ(d.holder.shape, HolderShape::annulus);
   // The upper flange of illustrative-designs.md, z = 15.5 + (r - 4)/9, raised with the membrane's
-  // upper face by (2.5 - 1) t0(r) / 2 (linear in r, so still a cone).
+  // upper face by (s - 1) t0(r) / 2 (linear in r, so still a cone).
   for (const double r : {0.0, 5.0, 19.0})
-    EXPECT_NEAR(d.upper_flange.z_at(r), 15.5 + (r - 4.0) / 9.0 + 0.75 * proposal_thickness(r), 1e-9);
+    EXPECT_NEAR(d.upper_flange.z_at(r), 15.5 + (r - 4.0) / 9.0 + (s - 1) / 2 * proposal_thickness(r), 1e-9);
 }
 
 TEST(Design, JShapeDesignHasAnEighteenMillimetreWallAndTheWiderClearance) {
@@ -83,7 +85,7 @@ TEST(Design, JShapeDesignHasAnEighteenMillimetreWallAndTheWiderClearance) {
 }
 
 TEST(Design, MissingKeyNamesFileLineKeyAndRange) {
-  const auto file = flat_with("missing-thickness.yaml", "  thickness_outer: 3.75", "");
+  const auto file = flat_with("missing-thickness.yaml", "  thickness_outer: 3.63", "");
   const std::string message = load_error(file);
   EXPECT_NE(message.find(file.string() + ":" + std::to_string(line_of(file, "inner_radius: 5"))), std::string::npos) << message;
   EXPECT_NE(message.find("key 'membrane.thickness_outer'"), std::string::npos) << message;
@@ -92,7 +94,7 @@ TEST(Design, MissingKeyNamesFileLineKeyAndRange) {
 }
 
 TEST(Design, NegativeThicknessIsOutOfRange) {
-  const auto file = flat_with("negative-thickness.yaml", "thickness_inner: 1.25", "thickness_inner: -0.5");
+  const auto file = flat_with("negative-thickness.yaml", "thickness_inner: 1.21", "thickness_inner: -0.5");
   const std::string message = load_error(file);
   EXPECT_NE(message.find(file.string() + ":" + std::to_string(line_of(file, "thickness_inner"))), std::string::npos) << message;
   EXPECT_NE(message.find("key 'membrane.thickness_inner'"), std::string::npos) << message;
@@ -101,8 +103,8 @@ TEST(Design, NegativeThicknessIsOutOfRange) {
 }
 
 TEST(Design, MembraneCrossingTheLowerFlangeIsNamedWithItsBound) {
-  // At the tip (r = 5) the membrane's lower face is mid_z - 0.625 and the lower flange 1.25 + 1/9
-  // below the face at rest (mid_z = 14), at 12.01389: the membrane must sit above z = 12.6389.
+  // At the tip (r = 5) the membrane's lower face is mid_z - 0.605 and the lower flange 1.25 + 1/9
+  // below the face at rest (mid_z = 14), at 12.03389: the membrane must sit above z = 12.6389.
   const auto file = flat_with("membrane-low.yaml", "mid_z: 14", "mid_z: 12.5");
   const std::string message = load_error(file);
   EXPECT_NE(message.find(file.string() + ":" + std::to_string(line_of(file, "mid_z"))), std::string::npos) << message;
@@ -127,7 +129,7 @@ TEST(Design, RingWithoutClearanceToTheStatorIsReported) {
 }
 
 TEST(Design, UnknownKeysAndShapesListWhatIsAllowed) {
-  const auto typo = flat_with("typo.yaml", "  thickness_outer: 3.75", "  thickness_outr: 3.75");
+  const auto typo = flat_with("typo.yaml", "  thickness_outer: 3.63", "  thickness_outr: 3.63");
   const std::string message = load_error(typo);
   EXPECT_NE(message.find("key 'membrane.thickness_outr'"), std::string::npos) << message;
   EXPECT_NE(message.find("did you mean 'thickness_outer'"), std::string::npos) << message;
