@@ -39,7 +39,8 @@ membrane:          # disc with a central orifice; thickness linear in r from the
   # growth of each half-thickness so that the gaps at rest stay the proposal's (1.36 mm at the tip,
   # 2.75 mm at the rim). With s = 2.42 the axisymmetric model (data/cases/pump/flat-default.yaml:
   # default mesh, Newmark + BDF2 with implicit convection, 84 steps per period, 10 periods) pumps
-  # 1.64 and 1.16 l/min at H = 50 and 55 mmHg, 120 Hz, 1.06 mm: -11 % and +7 % of the in-vitro points.
+  # 1.63 and 1.21 l/min at H = 50 and 55 mmHg, 120 Hz, 1.06 mm: -11 % and +11 % of the in-vitro
+  # points (the means of periods 6-10: +6 % and -3 %); not yet converged in the mesh.
   # The proposal's membrane (s = 1) flaps against the flanges at that operating point.
   # scripts/flat-calibration.sh OUTDIR s... reproduces the fit.
   inner_radius: 5
