@@ -167,15 +167,22 @@ FlowProblem<dim> CutUnsteadyFlowSolver<dim, Coords>::problem_at(double time_s) c
 }
 
 template <int dim, fem::CoordinateSystem Coords>
-LinearSystem CutUnsteadyFlowSolver<dim, Coords>::assemble_step(const FlowProblem<dim>& problem,
-                                                               const Eigen::VectorXd& convective,
-                                                               Linearisation linearisation) const {
-  LinearSystem system =
-      assembler_->assemble(problem, stabilisation_velocity_, problem.convection ? &convective : nullptr, linearisation);
+LinearSystem CutUnsteadyFlowSolver<dim, Coords>::linear_step_part(const FlowProblem<dim>& problem) const {
+  LinearSystem system = assembler_->assemble(problem, stabilisation_velocity_);
   assembler_->add_time_derivative(system, time_derivative_coefficient_, history_);
-  if (problem.convection)
+  return system;
+}
+
+template <int dim, fem::CoordinateSystem Coords>
+LinearSystem CutUnsteadyFlowSolver<dim, Coords>::with_convection(LinearSystem system,
+                                                                 const FlowProblem<dim>& problem,
+                                                                 const Eigen::VectorXd& convective,
+                                                                 Linearisation linearisation) const {
+  if (problem.convection) {
+    assembler_->add_convection(system, convective, linearisation);
     for (const std::string& boundary : problem_.backflow_stabilised)
       assembler_->add_backflow(system, boundary, convective, problem_.backflow_coefficient, linearisation);
+  }
   return system;
 }
 
@@ -218,19 +225,20 @@ FlowProblem<dim> CutUnsteadyFlowSolver<dim, Coords>::begin_step(double time_step
 }
 
 template <int dim, fem::CoordinateSystem Coords>
-LinearSystem CutUnsteadyFlowSolver<dim, Coords>::step_system(const FlowProblem<dim>& problem) const {
+LinearSystem CutUnsteadyFlowSolver<dim, Coords>::step_system(const FlowProblem<dim>& problem) {
   ScopedTimer timer(diagnostics_.timings.assembly);
+  linear_step_part_ = linear_step_part(problem);
   // An implicit step starts its iterations from u*: its first solve is already one of them.
   const bool implicit = problem.convection && is_implicit(settings_.convection);
-  return assemble_step(problem, stabilisation_velocity_,
-                       implicit ? settings_.nonlinear.linearisation : Linearisation::picard);
+  return with_convection(linear_step_part_, problem, stabilisation_velocity_,
+                         implicit ? settings_.nonlinear.linearisation : Linearisation::picard);
 }
 
 template <int dim, fem::CoordinateSystem Coords>
 LinearSystem CutUnsteadyFlowSolver<dim, Coords>::step_system(const FlowProblem<dim>& problem,
                                                              const Eigen::VectorXd& iterate) const {
   ScopedTimer timer(diagnostics_.timings.assembly);
-  return assemble_step(problem, iterate, settings_.nonlinear.linearisation);
+  return with_convection(linear_step_part_, problem, iterate, settings_.nonlinear.linearisation);
 }
 
 template <int dim, fem::CoordinateSystem Coords>
@@ -297,8 +305,8 @@ auto CutUnsteadyFlowSolver<dim, Coords>::boundary_force(std::string_view boundar
     return nitsche_force(space(), problem_.parameters, solution_, *weak);
   // The residual of the system the step solved: around u* (semi-implicit) or the solution itself.
   const bool implicit = is_implicit(settings_.convection);
-  const LinearSystem system =
-      assemble_step(problem, implicit ? solution_ : stabilisation_velocity_, Linearisation::picard);
+  const LinearSystem system = with_convection(linear_step_part(problem), problem,
+                                              implicit ? solution_ : stabilisation_velocity_, Linearisation::picard);
   const Eigen::VectorXd residual = system.matrix * solution_ - system.rhs;
   return reaction_force<dim>(residual, space().layout(), space().boundary_dofs(boundary));
 }

@@ -222,10 +222,13 @@ class CutUnsteadyFlowSolver {
   FlowProblem<dim> begin_step(double time_step_s);
   /// The flow system of the step begun, around the extrapolated convection velocity u*: the
   /// semi-implicit step's, or the first iteration of an implicit one (linearised as
-  /// settings().nonlinear says, from the guess u*).
-  LinearSystem step_system(const FlowProblem<dim>& problem) const;
+  /// settings().nonlinear says, from the guess u*). Keeps the terms that do not depend on the
+  /// convection velocity for the step's iterations.
+  LinearSystem step_system(const FlowProblem<dim>& problem);
   /// The flow system of the step begun, linearised around an iterate of u^{n+1} (flow layout) as
-  /// settings().nonlinear says (Picard or Newton): the iterations of an implicit step.
+  /// settings().nonlinear says (Picard or Newton): the iterations of an implicit step, after
+  /// step_system(problem) of the same step. Only the convection and backflow terms are assembled
+  /// again (the rest, about two thirds of the assembly, is the kept part).
   LinearSystem step_system(const FlowProblem<dim>& problem, const Eigen::VectorXd& iterate) const;
   /// Accepts the flow vector of the new time level on space()'s layout.
   const StepDiagnostics& end_step(Eigen::VectorXd solution);
@@ -261,10 +264,14 @@ class CutUnsteadyFlowSolver {
   /// Carries the velocity history onto the new dofs and rebuilds the flow space.
   void change_dofs();
   FlowProblem<dim> problem_at(double time_s) const;
-  /// The step's system before strong conditions, linearised around `convective` (Picard: the
-  /// convection velocity; Newton: the iterate), CIP scales on stabilisation_velocity_.
-  LinearSystem assemble_step(const FlowProblem<dim>& problem, const Eigen::VectorXd& convective,
-                             Linearisation linearisation) const;
+  /// The terms of the step's system before strong conditions that do not depend on the
+  /// convection velocity: Stokes, CIP with the scales of stabilisation_velocity_, ghost penalty,
+  /// loads, Nitsche terms, time derivative.
+  LinearSystem linear_step_part(const FlowProblem<dim>& problem) const;
+  /// The step's system: `linear_part` (of linear_step_part) and the convection and backflow terms
+  /// linearised around `convective` (Picard: the convection velocity; Newton: the iterate).
+  LinearSystem with_convection(LinearSystem linear_part, const FlowProblem<dim>& problem,
+                               const Eigen::VectorXd& convective, Linearisation linearisation) const;
   double consistent_net_outflow() const;
 
   const mesh::SimplexMesh<dim>* background_;
@@ -287,10 +294,11 @@ class CutUnsteadyFlowSolver {
   double time_derivative_coefficient_ = 0.0;
   Eigen::VectorXd history_;
   Eigen::VectorXd stabilisation_velocity_;
-  /// Of the step begun: u^n on the new dofs and |Ω^f(t^n)|.
+  /// Of the step begun: u^n on the new dofs and |Ω^f(t^n)|, and linear_step_part().
   Eigen::VectorXd current_velocity_;
+  LinearSystem linear_step_part_;
   double volume_before_step_ = 0.0;
-  /// mutable: the const step_system() adds its assembly time.
+  /// mutable: the const step_system(problem, iterate) adds its assembly time.
   mutable StepDiagnostics diagnostics_;
 };
 
