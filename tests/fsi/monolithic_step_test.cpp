@@ -112,14 +112,22 @@ TEST(MonolithicFsiStep, EveryStepClosesTheMassBalance) {
   EXPECT_LT(result.worst_mass_residual, 1e-9);
 }
 
+/// The 2D scenes below: the unit box of cells x cells and in it the elastic block [lower, upper]^2
+/// of 6 x 6 cells, off the background grid.
+struct BlockInUnitBox {
+  explicit BlockInUnitBox(int cells)
+      : background(mesh::structured_simplex_mesh<2>(Point<2>::Zero(), Point<2>::Ones(), {cells, cells})),
+        block_mesh(mesh::structured_simplex_mesh<2>(Point<2>::Constant(lower), Point<2>::Constant(upper), {6, 6})),
+        block(block_mesh, structure::ElasticMaterial::from_young_poisson(young, poisson, 1000.0), {}) {}
+  mesh::SimplexMesh<2> background, block_mesh;
+  structure::ElasticStructure<2, fem::Cartesian<2>> block;  // refers to block_mesh
+};
+
 TEST(MonolithicFsiStep, ARestoredSolverGoesOnAsTheOneThatNeverStopped) {
   // The 2D block while it shrinks, Newmark and the midpoint-predicted geometry: the checkpoint must
   // carry the surface the last cut was made with (d^{n-1} + dt/2 v^{n-1}, not d^n), Newmark's
   // acceleration and the flow level on that cut.
-  const auto background = mesh::structured_simplex_mesh<2>(Point<2>::Zero(), Point<2>::Ones(), {16, 16});
-  const auto block_mesh = mesh::structured_simplex_mesh<2>(Point<2>::Constant(lower), Point<2>::Constant(upper), {6, 6});
-  const structure::ElasticStructure<2, fem::Cartesian<2>> block(
-      block_mesh, structure::ElasticMaterial::from_young_poisson(young, poisson, 1000.0), {});
+  const BlockInUnitBox scene(16);
   FsiProblem<2> problem;
   problem.flow.parameters = {.fluid = {.density = 1000.0, .viscosity = 1.0}};
   problem.flow.boundary_conditions = [](double) {
@@ -131,9 +139,9 @@ TEST(MonolithicFsiStep, ARestoredSolverGoesOnAsTheOneThatNeverStopped) {
   const FsiSettings settings{.time_step_s = 0.05,
                              .structure_scheme = StructureScheme::newmark,
                              .geometry = GeometryCoupling::midpoint_predicted};
-  MonolithicFsiSolver<2, fem::Cartesian<2>> through(background, block, problem, settings);
-  MonolithicFsiSolver<2, fem::Cartesian<2>> stopped(background, block, problem, settings);
-  MonolithicFsiSolver<2, fem::Cartesian<2>> resumed(background, block, problem, settings);
+  MonolithicFsiSolver<2, fem::Cartesian<2>> through(scene.background, scene.block, problem, settings);
+  MonolithicFsiSolver<2, fem::Cartesian<2>> stopped(scene.background, scene.block, problem, settings);
+  MonolithicFsiSolver<2, fem::Cartesian<2>> resumed(scene.background, scene.block, problem, settings);
   for (auto* solver : {&through, &stopped, &resumed}) solver->initialise(0.0);
   for (int n = 0; n < 3; ++n) {
     through.step();
@@ -183,10 +191,7 @@ struct ChannelRun {
 };
 
 ChannelRun drive_channel_past_block(FsiSettings settings) {
-  const auto background = mesh::structured_simplex_mesh<2>(Point<2>::Zero(), Point<2>::Ones(), {24, 24});
-  const auto block_mesh = mesh::structured_simplex_mesh<2>(Point<2>::Constant(lower), Point<2>::Constant(upper), {6, 6});
-  const structure::ElasticStructure<2, fem::Cartesian<2>> block(
-      block_mesh, structure::ElasticMaterial::from_young_poisson(young, poisson, 1000.0), {});
+  const BlockInUnitBox scene(24);
   FsiProblem<2> problem;
   problem.flow.parameters = {.fluid = {.density = 1000.0, .viscosity = 0.5}};
   problem.flow.boundary_conditions = [](double) {
@@ -197,7 +202,7 @@ ChannelRun drive_channel_past_block(FsiSettings settings) {
   };
   problem.flow.backflow_stabilised = {"left", "right"};
   settings.time_step_s = 0.02;
-  MonolithicFsiSolver<2, fem::Cartesian<2>> solver(background, block, problem, settings);
+  MonolithicFsiSolver<2, fem::Cartesian<2>> solver(scene.background, scene.block, problem, settings);
   solver.initialise(0.0);
   ChannelRun run;
   for (int n = 0; n < 4; ++n) run.most_solves = std::max(run.most_solves, solver.step().flow.nonlinear_iterations);
