@@ -21,7 +21,6 @@
 #include <cstdlib>
 #include <fstream>
 #include <numbers>
-#include <numeric>
 #include <optional>
 #include <utility>
 
@@ -94,38 +93,28 @@ json blood_damage_summary(std::span<const pump::BloodDamageSample<2>> samples, d
 }
 
 /// A note when the mean outflow of the last period differs from the one before by more than 5 % of
-/// its value: the run has not reached its periodic state (the flow from rest takes several periods,
-/// axisym/README.md), so the last period's Q is still a transient.
-std::optional<std::string> unsettled_flow_note(const json& flow_per_period) {
+/// its value: the last period's Q is a transient (the flow from rest takes several periods) or one
+/// sample of a flow that is not periodic (axisym/README.md), and the mean of the later periods
+/// with its standard error is the figure to use.
+std::optional<std::string> unsettled_flow_note(const json& summary) {
+  const json& flow_per_period = summary["flow_rate_per_period_l_min"];
   const std::size_t n = flow_per_period.size();
   if (n < 2) return std::nullopt;
   const double last = flow_per_period[n - 1].get<double>(), before = flow_per_period[n - 2].get<double>();
   if (std::abs(last - before) <= settled_tolerance * std::abs(last)) return std::nullopt;
-  return fmt::format("The flow has not settled: Q = {:.3f} l/min over the last period, {:.3f} over the one before "
-                     "(more than {:.0f} % apart; flow_rate_per_period_l_min in summary.json). More periods "
-                     "(numerics.periods) give the periodic state.",
-                     last, before, 100 * settled_tolerance);
+  const json& later = summary["flow_rate_later_periods"]["periods"];
+  const json& error = summary["flow_rate_later_periods_standard_error_l_min"];
+  return fmt::format("The flow is not periodic: Q = {:.3f} l/min over the last period, {:.3f} over the one before "
+                     "(more than {:.0f} % apart). Over periods {}-{} Q = {:.3f}{} l/min "
+                     "(flow_rate_later_periods_* in summary.json); more periods (numerics.periods) narrow it.",
+                     last, before, 100 * settled_tolerance, later[0].get<int>(), later[1].get<int>(),
+                     summary["flow_rate_later_periods_mean_l_min"].get<double>(),
+                     error.is_null() ? std::string(" (too few periods for a standard error)")
+                                     : fmt::format(" ± {:.3f} (standard error)", error.get<double>()));
 }
 
-/// The flow over the later half of the periods (the last ceil(n/2) of n, counted from 1): the
-/// settled flow of the pump still scatters from period to period (flat design at H = 50: 1.5-2.2
-/// l/min over periods 6-10, axisym/README.md), and the mean of those periods moves far less than
-/// the last period's Q when the run is perturbed (0.5 % against 4 % for a 3e-7 mm change of the
-/// flanges).
-struct LaterPeriods {
-  std::size_t first = 0, last = 0;
-  double mean = 0.0, min = 0.0, max = 0.0;
-};
-
-LaterPeriods later_periods(std::span<const double> flow_per_period) {
-  const auto later = flow_per_period.subspan(flow_per_period.size() / 2);
-  const auto [low, high] = std::minmax_element(later.begin(), later.end());
-  return {.first = flow_per_period.size() - later.size() + 1,
-          .last = flow_per_period.size(),
-          .mean = std::accumulate(later.begin(), later.end(), 0.0) / double(later.size()),
-          .min = *low,
-          .max = *high};
-}
+/// A JSON number, or null if empty.
+json optional_number(const std::optional<double>& value) { return value ? json(*value) : json(nullptr); }
 
 json pump_summary(std::span<const pump::PumpSample> samples, std::span<const pump::BloodDamageSample<2>> blood_damage,
                   const pump::CrossSection& section, const PumpCase& settings) {
@@ -140,12 +129,16 @@ json pump_summary(std::span<const pump::PumpSample> samples, std::span<const pum
   }
   std::vector<double> per_period = pump::mean_outlet_flow_per_period(samples, settings.operating_point.period_s());
   for (double& q : per_period) q *= to_l_min;
-  const LaterPeriods later = later_periods(per_period);
+  const pump::LaterPeriods later = pump::later_periods(per_period);
   return {{"flow_rate_l_min", to_l_min * balance.mean_outlet_flow_m3_s},
           {"flow_rate_per_period_l_min", per_period},
           {"flow_rate_later_periods_mean_l_min", later.mean},
+          {"flow_rate_later_periods_standard_error_l_min", optional_number(later.standard_error)},
           {"flow_rate_later_periods",
-           {{"periods", {later.first, later.last}}, {"min_l_min", later.min}, {"max_l_min", later.max}}},
+           {{"periods", {later.first, later.last}},
+            {"min_l_min", later.min},
+            {"max_l_min", later.max},
+            {"lag1_autocorrelation", later.autocorrelation}}},
           {"inlet_flow_rate_l_min", to_l_min * balance.mean_inlet_flow_m3_s},
           {"hydraulic_power_W", balance.mean_outlet_flow_m3_s * settings.operating_point.head_Pa},
           {"last_period_s", {balance.start_s, balance.end_s}},
@@ -409,7 +402,7 @@ int run_pump(const config::Case& input, const std::filesystem::path& output_dire
                                        progress.step, steps, 1e3 * pump.time(), output_directory.string()));
   if (!full_period) report.notes.push_back("Less than one period was simulated: no period metrics.");
   if (full_period)
-    if (const auto unsettled = unsettled_flow_note(summary["flow_rate_per_period_l_min"]))
+    if (const auto unsettled = unsettled_flow_note(summary))
       report.notes.push_back(*unsettled);
   if (fields) report.links.push_back(PumpFieldOutput::collection_name.string());
   if (timeseries && !envelope.empty()) {

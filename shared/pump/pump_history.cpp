@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
+#include <numeric>
 #include <stdexcept>
 
 namespace wmbp::pump {
@@ -44,6 +46,29 @@ std::vector<double> mean_outlet_flow_per_period(std::span<const PumpSample> samp
     if (end == samples.size()) return means;
     means.push_back(last_period_balance(samples.first(end + 1), period_s).mean_outlet_flow_m3_s);
   }
+}
+
+LaterPeriods later_periods(std::span<const double> flow_per_period) {
+  if (flow_per_period.empty()) throw std::invalid_argument("later periods: no period");
+  const auto later = flow_per_period.subspan(flow_per_period.size() / 2);
+  const auto [low, high] = std::minmax_element(later.begin(), later.end());
+  const double m = double(later.size());
+  LaterPeriods result{.first = flow_per_period.size() - later.size() + 1,
+                      .last = flow_per_period.size(),
+                      .mean = std::accumulate(later.begin(), later.end(), 0.0) / m,
+                      .min = *low,
+                      .max = *high};
+  if (later.size() < 3) return result;
+  double squares = 0.0, lagged = 0.0;
+  for (std::size_t i = 0; i < later.size(); ++i) {
+    const double deviation = later[i] - result.mean;
+    squares += deviation * deviation;
+    if (i + 1 < later.size()) lagged += deviation * (later[i + 1] - result.mean);
+  }
+  result.autocorrelation = squares > 0.0 ? std::clamp(lagged / squares, 0.0, 0.9) : 0.0;
+  const double rho = result.autocorrelation;
+  result.standard_error = std::sqrt(squares / (m - 1.0) / m * (1.0 + rho) / (1.0 - rho));
+  return result;
 }
 
 void MembraneEnvelope::record(std::span<const double> displacement_m) {

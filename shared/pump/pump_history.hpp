@@ -3,6 +3,7 @@
 /// (axisymmetric, sector, full 3D): flow rates through the ports, the membrane sensors, the volume
 /// balance over the last period and the time-averaged flow rate of thesis Eq. (4.1). SI units.
 #include <array>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -47,6 +48,27 @@ PeriodBalance last_period_balance(std::span<const PumpSample> samples, double pe
 /// sample on [m^3/s]: how the flow settles from the start of a run to its periodic state. Empty if
 /// the samples span less than one period.
 std::vector<double> mean_outlet_flow_per_period(std::span<const PumpSample> samples, double period_s);
+
+/// The flow of the later half of a run's periods (the last ceil(n/2) of n, counted from 1). The
+/// settled flow of the pump need not be periodic: it scatters from period to period (the flat
+/// design at H = 50 mmHg by ±19 % over 25 periods, axisym/README.md), and what a run can give is
+/// a time mean with a statistical error. The standard error treats the periods' flows as a
+/// stationary series with lag-1 autocorrelation rho (an AR(1) process):
+///   SE = s / sqrt(m) * sqrt((1 + rho) / (1 - rho)),
+/// s the sample standard deviation of the m periods, rho their lag-1 autocorrelation coefficient
+/// clipped to [0, 0.9] (a negative estimate is not trusted to shrink the error; near 1 the series
+/// is still drifting and the error is only a lower bound).
+struct LaterPeriods {
+  std::size_t first = 0, last = 0;  ///< periods, counted from 1
+  double mean = 0.0, min = 0.0, max = 0.0;
+  /// Empty for fewer than 3 periods, which give no estimate of rho.
+  std::optional<double> standard_error;
+  double autocorrelation = 0.0;  ///< rho as clipped
+};
+
+/// The statistics above of `flow_per_period` (any unit; the results have it). Throws
+/// std::invalid_argument if it is empty.
+LaterPeriods later_periods(std::span<const double> flow_per_period);
 
 /// Minimum and maximum of the axial displacement of points along the membrane over a time window
 /// (the membrane envelope of thesis Fig. 4.9).

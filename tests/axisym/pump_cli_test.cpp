@@ -9,8 +9,8 @@
 //     membrane tip) the membrane crosses a flange: exit 3, the diagnostic names the wall, and the
 //     time series up to the failure is kept, as is a fields.pvd listing the levels written before it;
 //   - the mean outflow of every period is in summary.json, the last one being the run's Q, with the
-//     mean and range of the later half of the periods, and a note says when the last two differ by
-//     more than 5 % (three coarse periods from rest);
+//     mean, range and standard error of the later half of the periods, and a note says when the
+//     last two differ by more than 5 % (five coarse periods from rest);
 //   - implicit convection (numerics.convection newton, picard or modified_newton) solves each step's
 //     nonlinear system: all give the same flow, Newton in fewer solves per step than Picard (reported
 //     in summary.json);
@@ -20,10 +20,12 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <regex>
+#include <vector>
 
 namespace {
 
@@ -52,29 +54,39 @@ int rows(const fs::path& csv) {
   return int(std::count(text.begin(), text.end(), '\n')) - 1;  // without the header
 }
 
-TEST(PumpRun, ReportsTheFlowOfEveryPeriodAndWhetherItHasSettled) {
-  // Three coarse periods from rest (12 steps each): the per-period flows, the last of which is the
-  // run's Q, the mean and range of the later half (periods 2 and 3), and the note on settling
-  // exactly when the last two differ by more than 5 %.
+TEST(PumpRun, ReportsTheFlowOfEveryPeriodAndWhetherItIsPeriodic) {
+  // Five coarse periods from rest (12 steps each): the per-period flows, the last of which is the
+  // run's Q, the mean, range and standard error of the later half (periods 3 to 5: s / sqrt(3)
+  // times sqrt((1 + rho) / (1 - rho)), rho their lag-1 autocorrelation clipped to [0, 0.9]), and
+  // the note exactly when the last two differ by more than 5 %.
   const fs::path folder = scratch(), output = folder / "out";
   const Result result = wmbp("run " + source("data/cases/pump/flat-screening.yaml") +
-                                 " --set mesh.refinement=0.5 --set numerics.periods=3 --set numerics.steps_per_period=12"
+                                 " --set mesh.refinement=0.5 --set numerics.periods=5 --set numerics.steps_per_period=12"
                                  " --set operating_point.stroke_mm=0.5 --set output.fields_every=0 -o " + output.string(),
                              folder);
   ASSERT_EQ(result.exit_code, 0) << result.err;
   const auto summary = nlohmann::json::parse(slurp(output / "summary.json"));
   const auto& per_period = summary["flow_rate_per_period_l_min"];
-  ASSERT_EQ(per_period.size(), 3u);
-  const double last = per_period[2].get<double>(), before = per_period[1].get<double>();
+  ASSERT_EQ(per_period.size(), 5u);
+  const std::vector<double> later_flow{per_period[2].get<double>(), per_period[3].get<double>(),
+                                       per_period[4].get<double>()};
+  const double last = later_flow[2], before = later_flow[1];
   EXPECT_EQ(last, summary["flow_rate_l_min"].get<double>());
-  EXPECT_NEAR(summary["flow_rate_later_periods_mean_l_min"].get<double>(), 0.5 * (last + before),
-              1e-12 * std::abs(last + before));
+  const double mean = (later_flow[0] + later_flow[1] + later_flow[2]) / 3.0;
+  EXPECT_NEAR(summary["flow_rate_later_periods_mean_l_min"].get<double>(), mean, 1e-12 * std::abs(mean));
   const auto& later = summary["flow_rate_later_periods"];
-  EXPECT_EQ(later["periods"], nlohmann::json({2, 3}));
-  EXPECT_EQ(later["min_l_min"].get<double>(), std::min(last, before));
-  EXPECT_EQ(later["max_l_min"].get<double>(), std::max(last, before));
-  const bool settled = std::abs(last - before) <= 0.05 * std::abs(last);
-  EXPECT_EQ(result.out.find("The flow has not settled") == std::string::npos, settled) << result.out;
+  EXPECT_EQ(later["periods"], nlohmann::json({3, 5}));
+  EXPECT_EQ(later["min_l_min"].get<double>(), *std::min_element(later_flow.begin(), later_flow.end()));
+  EXPECT_EQ(later["max_l_min"].get<double>(), *std::max_element(later_flow.begin(), later_flow.end()));
+  const double d0 = later_flow[0] - mean, d1 = later_flow[1] - mean, d2 = later_flow[2] - mean;
+  const double squares = d0 * d0 + d1 * d1 + d2 * d2;
+  const double rho = std::clamp((d0 * d1 + d1 * d2) / squares, 0.0, 0.9);
+  EXPECT_NEAR(later["lag1_autocorrelation"].get<double>(), rho, 1e-12);
+  EXPECT_NEAR(summary["flow_rate_later_periods_standard_error_l_min"].get<double>(),
+              std::sqrt(squares / 2.0 / 3.0 * (1.0 + rho) / (1.0 - rho)), 1e-12 * std::sqrt(squares));
+  const bool periodic = std::abs(last - before) <= 0.05 * std::abs(last);
+  EXPECT_EQ(result.out.find("The flow is not periodic") == std::string::npos, periodic) << result.out;
+  if (!periodic) EXPECT_NE(result.out.find("Over periods 3-5 Q = "), std::string::npos) << result.out;
 }
 
 TEST(PumpRun, ImplicitConvectionGivesTheSameFlowByNewtonPicardOrModifiedNewton) {

@@ -5,14 +5,18 @@
 //   - the rectangle-rule volumes Σ Δt Q^{n+1} of a linear ramp differ from the exact integral by
 //     Δt/2 (Q_end − Q_start), the BDF1 lag the run's balance carries;
 //   - the ramped motion's velocity is the derivative of its displacement (checked by a central
-//     difference), and the unramped motion is Φ/2 sin(2 pi f t).
+//     difference), and the unramped motion is Φ/2 sin(2 pi f t);
+//   - the later periods' mean and standard error: by hand on short series, and against the spread
+//     of the means of many AR(1) series (Monte Carlo).
 #include "pump/operating_point.hpp"
 #include "pump/pump_history.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
+#include <random>
 #include <vector>
 
 namespace wmbp::pump {
@@ -100,6 +104,59 @@ TEST(HolderMotion, FollowsTheStrokeAndItsVelocityIsItsDerivative) {
   }
   // After the ramp (2 periods = 16.7 ms) the ramped motion is the steady one.
   EXPECT_NEAR(ramped.displacement(0.03), steady.displacement(0.03), 1e-18);
+}
+
+TEST(PumpHistory, LaterPeriodsMeanAndStandardErrorByHand) {
+  // Later half 0 0 1 1 0 0 1 1: mean 1/2, deviations ±1/2, Σd² = 2, Σ d_i d_{i+1} = 1/4 (+ − + − + − +).
+  const std::vector<double> flow{5, 5, 5, 5, 5, 5, 5, 5, 0, 0, 1, 1, 0, 0, 1, 1};
+  const LaterPeriods later = later_periods(flow);
+  EXPECT_EQ(later.first, 9u);
+  EXPECT_EQ(later.last, 16u);
+  EXPECT_DOUBLE_EQ(later.mean, 0.5);
+  EXPECT_EQ(later.min, 0.0);
+  EXPECT_EQ(later.max, 1.0);
+  EXPECT_DOUBLE_EQ(later.autocorrelation, 0.125);
+  ASSERT_TRUE(later.standard_error);
+  EXPECT_NEAR(*later.standard_error, std::sqrt(2.0 / 7.0 / 8.0 * 1.125 / 0.875), 1e-15);
+
+  // Alternating: rho = -5/6 is clipped to 0, SE = s / sqrt(m) with s² = 6/5 over m = 6 (of 11).
+  const LaterPeriods alternating = later_periods(std::vector<double>{9, 9, 9, 9, 9, 1, -1, 1, -1, 1, -1});
+  EXPECT_EQ(alternating.first, 6u);
+  EXPECT_EQ(alternating.autocorrelation, 0.0);
+  EXPECT_NEAR(*alternating.standard_error, std::sqrt(0.2), 1e-15);
+
+  // Two later periods: no standard error.
+  EXPECT_FALSE(later_periods(std::vector<double>{1, 2, 3}).standard_error);
+  EXPECT_THROW(later_periods(std::vector<double>{}), std::invalid_argument);
+}
+
+TEST(PumpHistory, StandardErrorMatchesTheSpreadOfMeansOfCorrelatedPeriods) {
+  // 4000 stationary AR(1) series x_{i+1} = rho x_i + e_i (rho = 0.3, the pump's lag-1
+  // autocorrelation, axisym/README.md), 25 later periods each: the rms of the predicted standard
+  // errors against the standard deviation of the 4000 means. Measured: -4 % (the estimated rho is
+  // biased low on 25 values); s / sqrt(m) alone, ignoring the correlation, is 29 % low.
+  constexpr double rho = 0.3;
+  constexpr int series = 4000, m = 25;
+  std::mt19937_64 random(2026);
+  std::normal_distribution<double> innovation;
+  double sum_means = 0.0, sum_squared_means = 0.0, sum_squared_errors = 0.0, sum_squared_naive = 0.0;
+  for (int k = 0; k < series; ++k) {
+    double x = innovation(random) / std::sqrt(1.0 - rho * rho);  // the stationary distribution
+    std::vector<double> flow(2 * m - 1);
+    for (double& q : flow) q = x = rho * x + innovation(random);
+    const LaterPeriods later = later_periods(flow);
+    sum_means += later.mean;
+    sum_squared_means += later.mean * later.mean;
+    sum_squared_errors += *later.standard_error * *later.standard_error;
+    const double correlation_factor = (1.0 + later.autocorrelation) / (1.0 - later.autocorrelation);
+    sum_squared_naive += *later.standard_error * *later.standard_error / correlation_factor;
+  }
+  const double spread = std::sqrt(sum_squared_means / series - std::pow(sum_means / series, 2));
+  const double predicted = std::sqrt(sum_squared_errors / series), naive = std::sqrt(sum_squared_naive / series);
+  std::printf("standard error / spread of the means: %.3f (without the correlation factor %.3f)\n",
+              predicted / spread, naive / spread);
+  EXPECT_NEAR(predicted / spread, 1.0, 0.1);
+  EXPECT_LT(naive / spread, 0.8);
 }
 
 }  // namespace
