@@ -86,7 +86,9 @@ TEST(PumpRun, ReportsTheFlowOfEveryPeriodAndWhetherItIsPeriodic) {
               std::sqrt(squares / 2.0 / 3.0 * (1.0 + rho) / (1.0 - rho)), 1e-12 * std::sqrt(squares));
   const bool periodic = std::abs(last - before) <= 0.05 * std::abs(last);
   EXPECT_EQ(result.out.find("The flow is not periodic") == std::string::npos, periodic) << result.out;
-  if (!periodic) EXPECT_NE(result.out.find("Over periods 3-5 Q = "), std::string::npos) << result.out;
+  if (!periodic) {
+    EXPECT_NE(result.out.find("Over periods 3-5 Q = "), std::string::npos) << result.out;
+  }
 }
 
 TEST(PumpRun, ImplicitConvectionGivesTheSameFlowByNewtonPicardOrModifiedNewton) {
