@@ -268,37 +268,61 @@ json sweep_summary(const SweepPlan& plan, const std::vector<PointResult>& result
   return summary;
 }
 
-/// One H-Q curve per combination of the other varied keys, from the points that ran.
+/// One H-Q curve per combination of the other varied keys, from the points that ran: the last
+/// period's Q (thesis Eq. 4.1) and, where every point of the curve has one, the mean of the later
+/// periods with its standard error as horizontal bars (the settled flow need not be periodic).
 std::vector<io::PlotSeries> hq_series(const SweepPlan& plan, const std::vector<PointResult>& results,
                                       const fs::path& directory) {
+  struct HqPoint {
+    double head_mmHg, flow_l_min, later_mean_l_min;
+    std::optional<double> later_standard_error_l_min;
+  };
   std::vector<std::string> labels;
-  std::map<std::string, std::vector<std::pair<double, double>>> curves;  // label -> (H, Q)
+  std::map<std::string, std::vector<HqPoint>> curves;
   for (const auto& result : results) {
-    if (!result.ok() || !result.summary.contains("flow_rate_l_min") || !result.summary.contains("operating_point")) continue;
+    const json& summary = result.summary;
+    if (!result.ok() || !summary.contains("flow_rate_l_min") || !summary.contains("operating_point")) continue;
     std::vector<std::string> others;
     for (const auto& [key, value] : result.point->settings)
       if (key != head_key) others.push_back(key + "=" + value);
     const std::string label = others.empty() ? "simulated" : fmt::format("simulated, {}", fmt::join(others, ", "));
     if (!curves.count(label)) labels.push_back(label);
-    curves[label].emplace_back(result.summary["operating_point"]["H_mmHg"].get<double>(),
-                               result.summary["flow_rate_l_min"].get<double>());
+    const json& error = summary.value("flow_rate_later_periods_standard_error_l_min", json());
+    curves[label].push_back({summary["operating_point"]["H_mmHg"].get<double>(), summary["flow_rate_l_min"].get<double>(),
+                             summary.value("flow_rate_later_periods_mean_l_min", 0.0),
+                             error.is_number() ? std::optional(error.get<double>()) : std::nullopt});
   }
-  std::vector<io::PlotSeries> series;
-  const auto write_points = [&](const std::string& stem, std::vector<std::pair<double, double>> points) {
-    std::sort(points.begin(), points.end());
-    io::Table table{{"Q_l_min", "H_mmHg"}, {}};
-    for (const auto& [head, flow] : points) table.rows.push_back({fmt::format("{}", flow), fmt::format("{}", head)});
+  const auto by_head = [](const HqPoint& a, const HqPoint& b) { return a.head_mmHg < b.head_mmHg; };
+  const auto write = [&](const std::string& stem, const io::Table& table) {
     io::write_csv(table, directory / (stem + ".csv"));
     return directory / (stem + ".csv");
   };
-  for (std::size_t i = 0; i < labels.size(); ++i)
-    series.push_back({write_points(fmt::format("hq-{}", i + 1), curves[labels[i]]), "Q_l_min", "H_mmHg", labels[i],
+  std::vector<io::PlotSeries> series;
+  for (std::size_t i = 0; i < labels.size(); ++i) {
+    std::vector<HqPoint>& points = curves[labels[i]];
+    std::sort(points.begin(), points.end(), by_head);
+    io::Table last{{"Q_l_min", "H_mmHg"}, {}};
+    for (const HqPoint& p : points) last.rows.push_back({fmt::format("{}", p.flow_l_min), fmt::format("{}", p.head_mmHg)});
+    series.push_back({write(fmt::format("hq-{}", i + 1), last), "Q_l_min", "H_mmHg", labels[i] + ", last period",
                       io::PlotStyle::lines_and_points});
+    if (!std::all_of(points.begin(), points.end(), [](const HqPoint& p) { return p.later_standard_error_l_min; }))
+      continue;
+    io::Table later{{"Q_l_min", "H_mmHg", "Q_standard_error_l_min"}, {}};
+    for (const HqPoint& p : points)
+      later.rows.push_back({fmt::format("{}", p.later_mean_l_min), fmt::format("{}", p.head_mmHg),
+                            fmt::format("{}", *p.later_standard_error_l_min)});
+    series.push_back({write(fmt::format("hq-{}-later-periods", i + 1), later), "Q_l_min", "H_mmHg",
+                      labels[i] + ", mean of the later periods ± standard error", io::PlotStyle::lines_and_points,
+                      "Q_standard_error_l_min"});
+  }
   if (plan.reference) {
     std::vector<std::pair<double, double>> measured;
     for (std::size_t k = 0; k < plan.reference->heads_mmHg.size(); ++k)
       measured.emplace_back(plan.reference->heads_mmHg[k], plan.reference->flows_l_min[k]);
-    series.push_back({write_points("hq-reference", measured), "Q_l_min", "H_mmHg", plan.reference->description,
+    std::sort(measured.begin(), measured.end());
+    io::Table table{{"Q_l_min", "H_mmHg"}, {}};
+    for (const auto& [head, flow] : measured) table.rows.push_back({fmt::format("{}", flow), fmt::format("{}", head)});
+    series.push_back({write("hq-reference", table), "Q_l_min", "H_mmHg", plan.reference->description,
                       io::PlotStyle::points});
   }
   return series;

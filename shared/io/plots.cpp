@@ -14,13 +14,17 @@ std::string quoted(const std::string& text) {
   return out + "\"";
 }
 
-std::string using_clause(const PlotSeries& series) { return fmt::format("{}:{}", quoted(series.x), quoted(series.y)); }
+std::string using_clause(const PlotSeries& series) {
+  if (series.x_error.empty()) return fmt::format("{}:{}", quoted(series.x), quoted(series.y));
+  return fmt::format("{}:{}:{}", quoted(series.x), quoted(series.y), quoted(series.x_error));
+}
 
-std::string with_clause(PlotStyle style) {
-  switch (style) {
-    case PlotStyle::lines: return "lines lw 2";
-    case PlotStyle::points: return "points pt 7 ps 1.3";
-    case PlotStyle::lines_and_points: return "linespoints lw 2 pt 2 ps 1.5";
+std::string with_clause(const PlotSeries& series) {
+  const bool bars = !series.x_error.empty();
+  switch (series.style) {
+    case PlotStyle::lines: return bars ? "xerrorlines lw 2 pt 0" : "lines lw 2";
+    case PlotStyle::points: return bars ? "xerrorbars pt 7 ps 1.3" : "points pt 7 ps 1.3";
+    case PlotStyle::lines_and_points: return bars ? "xerrorlines lw 2 pt 2 ps 1.5" : "linespoints lw 2 pt 2 ps 1.5";
   }
   return "lines";
 }
@@ -43,7 +47,7 @@ std::optional<std::string> render_plots(const std::vector<Plot>& plots, const st
         const auto& series = plot.series[i];
         const std::string data = std::filesystem::relative(series.data, directory).string();
         script << fmt::format("{}{} using {} with {} title {}", i ? ", " : "", quoted(data), using_clause(series),
-                              with_clause(series.style), quoted(series.label));
+                              with_clause(series), quoted(series.label));
       }
       script << "\nunset output\n";
     }

@@ -18,6 +18,9 @@ struct PlotSeries {
   std::string y;
   std::string label;
   PlotStyle style = PlotStyle::lines;
+  /// Column of ± errors of x, drawn as horizontal error bars (a mean and its standard error);
+  /// empty: none.
+  std::string x_error;
 };
 
 struct Plot {

@@ -231,25 +231,31 @@ TEST(Sweep, InterruptStopsTheRunningPointsAndKeepsTheFinishedOnes) {
   EXPECT_EQ(read_json(out / "summary.json")["status"], "interrupted");
 }
 
-/// The flat pump at H = 50 and 60 mmHg, one period of 12 steps on meshes twice as coarse, at a small
-/// stroke (a few seconds a point): the H-Q data path end to end, not the pump's performance.
-Result quick_pump_head_sweep(const std::string& options, const fs::path& out, const fs::path& folder) {
+/// The flat pump at H = 50 and 60 mmHg, periods of 12 steps (one unless asked) on meshes twice as
+/// coarse, at a small stroke (a few seconds a point): the H-Q data path end to end, not the pump's
+/// performance.
+Result quick_pump_head_sweep(const std::string& options, const fs::path& out, const fs::path& folder,
+                             int periods = 1) {
   return wmbp("sweep " + source("data/cases/pump/flat-screening.yaml") + options +
-                  " --set numerics.periods=1 --set numerics.steps_per_period=12 --set mesh.refinement=0.5"
+                  " --set numerics.periods=" + std::to_string(periods) +
+                  " --set numerics.steps_per_period=12 --set mesh.refinement=0.5"
                   " --set operating_point.stroke_mm=0.5 --vary operating_point.H_mmHg=50,60 -o " + out.string(),
               folder);
 }
 
 TEST(Sweep, HeadSweepOfThePumpDrawsItsHqCurveBesideTheInVitroReference) {
+  // Five periods: the last period's curve and the later periods' (3-5) mean with its standard error.
   const fs::path folder = scratch();
   const fs::path out = folder / "sweep";
-  const Result sweep = quick_pump_head_sweep("", out, folder);
+  const Result sweep = quick_pump_head_sweep("", out, folder, 5);
   ASSERT_EQ(sweep.exit_code, 0) << sweep.out << sweep.err;
 
   const std::vector<Row> rows = read_csv(out / "sweep.csv");
   ASSERT_EQ(rows.size(), 2u);
   const std::vector<Row> curve = read_csv(out / "plots" / "hq-1.csv");
   ASSERT_EQ(curve.size(), 2u);
+  const std::vector<Row> later = read_csv(out / "plots" / "hq-1-later-periods.csv");
+  ASSERT_EQ(later.size(), 2u);
   for (std::size_t k = 0; k < 2; ++k) {
     EXPECT_EQ(rows[k].at("status"), "ok");
     const json summary = read_json(out / "points" / ("operating_point.H_mmHg=" + rows[k].at("operating_point.H_mmHg")) /
@@ -265,6 +271,10 @@ TEST(Sweep, HeadSweepOfThePumpDrawsItsHqCurveBesideTheInVitroReference) {
     EXPECT_EQ(rows[k].at("Q_error_vs_reference"), "");
     EXPECT_EQ(std::stod(curve[k].at("H_mmHg")), summary["operating_point"]["H_mmHg"].get<double>());
     EXPECT_EQ(std::stod(curve[k].at("Q_l_min")), summary["flow_rate_l_min"].get<double>());
+    EXPECT_EQ(std::stod(later[k].at("H_mmHg")), summary["operating_point"]["H_mmHg"].get<double>());
+    EXPECT_EQ(std::stod(later[k].at("Q_l_min")), summary["flow_rate_later_periods_mean_l_min"].get<double>());
+    EXPECT_EQ(std::stod(later[k].at("Q_standard_error_l_min")),
+              summary["flow_rate_later_periods_standard_error_l_min"].get<double>());
   }
   // A higher head opposes the outflow more (thesis section 4.2.5): the curve falls from H = 50 to 60.
   EXPECT_LT(std::stod(curve[1].at("Q_l_min")), std::stod(curve[0].at("Q_l_min")));
@@ -277,6 +287,7 @@ TEST(Sweep, HeadSweepOfThePumpDrawsItsHqCurveBesideTheInVitroReference) {
     EXPECT_EQ(std::stod(reference[k].at("Q_l_min")), flows[k]);
   }
   EXPECT_TRUE(fs::exists(out / "plots" / "hq.svg")) << slurp(out / "plots" / "plots.log");
+  EXPECT_NE(slurp(out / "plots" / "plots.gp").find("with xerrorlines"), std::string::npos) << "no error bars drawn";
   const std::string report = slurp(out / "report.html");
   EXPECT_NE(report.find("plots/hq.svg"), std::string::npos);
   EXPECT_NE(report.find("measured at f = 120 Hz, stroke 1.06 mm"), std::string::npos) << "the stroke differs: noted";
