@@ -23,8 +23,8 @@ constexpr physics::FluidProperties fluid{.density = 1.0, .viscosity = 1e-3};
 constexpr double spin_duration = 1.0, spin_surface_speed = 0.5 * mean_velocity;
 
 /// The empty channel as .geo text, refined around the (absent) cylinder and along its wake.
-std::string channel_geometry(int level) {
-  const double near = diameter / (8.0 * (1 << level)), wake = 2.0 * near, far = 6.0 * near;
+std::string channel_geometry(int cells_per_diameter) {
+  const double near = diameter / cells_per_diameter, wake = 2.0 * near, far = 6.0 * near;
   return fmt::format(R"(
 Point(1) = {{0, 0, 0}}; Point(2) = {{2.2, 0, 0}}; Point(3) = {{2.2, 0.41, 0}}; Point(4) = {{0, 0.41, 0}};
 Point(5) = {{0.2, 0.2, 0}};
@@ -72,7 +72,7 @@ physics::UnsteadyFlowProblem<2> dfg_problem() {
 
 Dfg2d2Result solve_dfg_2d2(const Dfg2d2Settings& settings) {
   const auto start = std::chrono::steady_clock::now();
-  const auto mesh = mesh::mesh_from_geo<2>(channel_geometry(settings.level));
+  const auto mesh = mesh::mesh_from_geo<2>(channel_geometry(settings.cells_per_diameter));
   const physics::MovingBodies<2> cylinder{std::make_shared<levelset::Ball<2>>(centre, 0.5 * diameter), {}};
   physics::CutUnsteadyFlowSolver<2, Planar> solver(mesh, cylinder, dfg_problem(),
                                                    {.scheme = physics::TimeScheme::bdf2});
@@ -105,7 +105,7 @@ Dfg2d2Result solve_dfg_2d2(const Dfg2d2Settings& settings) {
 
 std::string dfg_2d2_row(const Dfg2d2Result& r) {
   return fmt::format("  {:5d} {:7.4f} {:8d} {:5d} {:9d} {:6d}  {:.4f}  {:.4f}  {:+.4f} / {:+.4f}  {:.1e}  {:7.1f}",
-                     r.settings.level, r.settings.time_step, r.cells, r.cut_cells, r.unknowns, r.steps, r.strouhal,
+                     r.settings.cells_per_diameter, r.settings.time_step, r.cells, r.cut_cells, r.unknowns, r.steps, r.strouhal,
                      r.drag_max, r.lift_max, r.lift_min, r.lift_amplitude_drift, r.seconds);
 }
 
@@ -117,34 +117,33 @@ verify::Report dfg_2d2(Effort effort) {
                         {}};
   const physics::FlowPenalties penalties;
   report.notes.push_back(fmt::format("P1-P1, BDF2, semi-implicit convection; gamma_v = {}, gamma_div = {}, "
-                                     "gamma_p = {}, gamma_g = {}, gamma_Sigma = {}; h = D / (8 2^level) at the cylinder",
+                                     "gamma_p = {}, gamma_g = {}, gamma_Sigma = {}; h = D / n at the cylinder",
                                      penalties.velocity_jump, penalties.divergence_jump, penalties.pressure_jump,
                                      penalties.ghost, penalties.nitsche));
-  report.notes.push_back("  level   dt [s]    cells   cut  unknowns  steps  St      c_D max c_L max / min      "
+  report.notes.push_back("  n      dt [s]    cells   cut  unknowns  steps  St      c_D max c_L max / min      "
                          "drift    time [s]");
   const bool full = effort == Effort::full;
   const std::vector<Dfg2d2Settings> runs =
-      full ? std::vector<Dfg2d2Settings>{{.level = 1, .time_step = 0.01, .end_time = 8.0}}
-           : std::vector<Dfg2d2Settings>{{.level = 0, .time_step = 0.02, .end_time = 4.0, .periods = 2}};
+      full ? std::vector<Dfg2d2Settings>{{.cells_per_diameter = 24, .time_step = 0.005, .end_time = 8.0}}
+           : std::vector<Dfg2d2Settings>{{.cells_per_diameter = 8, .time_step = 0.02, .end_time = 4.0, .periods = 2}};
   Dfg2d2Result checked;
   for (const Dfg2d2Settings& settings : runs) {
     checked = solve_dfg_2d2(settings);
     report.notes.push_back(dfg_2d2_row(checked));
   }
-  const std::string at = fmt::format(" (level {}, dt {} s)", checked.settings.level, checked.settings.time_step);
+  const std::string at = fmt::format(" (h = D/{}, dt {} s)", checked.settings.cells_per_diameter, checked.settings.time_step);
   if (full) {
     report.quantities.push_back({"St" + at, checked.strouhal, Dfg2d2Reference::strouhal,
                                  Dfg2d2Reference::strouhal_half_width, verify::Criterion::absolute, "",
                                  "benchmarks.yaml dfg_2d2.strouhal [0.295, 0.305]"});
-    // level 1 (h = D / 16 at the cylinder) at dt = 0.01 s overestimates c_D max by 3 %, two thirds
-    // of it from the mesh, a third from the step (dfg_2d2_case.hpp); the 1996 interval needs a finer
-    // mesh and step than the full run affords
-    report.quantities.push_back({"c_D max" + at, checked.drag_max, Dfg2d2Reference::drag_max_featflow, 0.035,
+    report.quantities.push_back({"c_D max" + at, checked.drag_max, Dfg2d2Reference::drag_max,
+                                 Dfg2d2Reference::drag_max_half_width, verify::Criterion::absolute, "",
+                                 "benchmarks.yaml dfg_2d2.c_D_max [3.22, 3.24] (FeatFlow 3.22739)"});
+    // The 1996 interval [0.99, 1.01] excludes FeatFlow's converged value; at h = D/24 the lift's
+    // amplitude is still converging in h (dfg_2d2_case.hpp).
+    report.quantities.push_back({"c_L max" + at, checked.lift_max, Dfg2d2Reference::lift_max_featflow, 0.03,
                                  verify::Criterion::relative, "",
-                                 "benchmarks.yaml dfg_2d2.c_D_max FeatFlow 3.22739, 3.5 % (1996 bounds [3.22, 3.24])"});
-    report.quantities.push_back({"c_L max" + at, checked.lift_max, Dfg2d2Reference::lift_max,
-                                 Dfg2d2Reference::lift_max_half_width, verify::Criterion::absolute, "",
-                                 "benchmarks.yaml dfg_2d2.c_L_max [0.99, 1.01]"});
+                                 "benchmarks.yaml dfg_2d2.c_L_max FeatFlow 0.98658, 3 % (1996 bounds [0.99, 1.01])"});
   } else {
     // quick: the coarsest mesh over the first periods, where only the street itself is checked
     report.quantities.push_back({"St" + at, checked.strouhal, Dfg2d2Reference::strouhal, 0.15,
