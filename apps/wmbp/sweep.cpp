@@ -297,14 +297,17 @@ std::vector<io::PlotSeries> hq_series(const SweepPlan& plan, const std::vector<P
     io::write_csv(table, directory / (stem + ".csv"));
     return directory / (stem + ".csv");
   };
+  const auto flow_and_head = [](const std::vector<HqPoint>& points) {
+    io::Table table{{"Q_l_min", "H_mmHg"}, {}};
+    for (const HqPoint& p : points) table.rows.push_back({fmt::format("{}", p.flow_l_min), fmt::format("{}", p.head_mmHg)});
+    return table;
+  };
   std::vector<io::PlotSeries> series;
   for (std::size_t i = 0; i < labels.size(); ++i) {
     std::vector<HqPoint>& points = curves[labels[i]];
     std::sort(points.begin(), points.end(), by_head);
-    io::Table last{{"Q_l_min", "H_mmHg"}, {}};
-    for (const HqPoint& p : points) last.rows.push_back({fmt::format("{}", p.flow_l_min), fmt::format("{}", p.head_mmHg)});
-    series.push_back({write(fmt::format("hq-{}", i + 1), last), "Q_l_min", "H_mmHg", labels[i] + ", last period",
-                      io::PlotStyle::lines_and_points});
+    series.push_back({write(fmt::format("hq-{}", i + 1), flow_and_head(points)), "Q_l_min", "H_mmHg",
+                      labels[i] + ", last period", io::PlotStyle::lines_and_points});
     if (!std::all_of(points.begin(), points.end(), [](const HqPoint& p) { return p.later_standard_error_l_min; }))
       continue;
     io::Table later{{"Q_l_min", "H_mmHg", "Q_standard_error_l_min"}, {}};
@@ -316,14 +319,12 @@ std::vector<io::PlotSeries> hq_series(const SweepPlan& plan, const std::vector<P
                       "Q_standard_error_l_min"});
   }
   if (plan.reference) {
-    std::vector<std::pair<double, double>> measured;
+    std::vector<HqPoint> measured;
     for (std::size_t k = 0; k < plan.reference->heads_mmHg.size(); ++k)
-      measured.emplace_back(plan.reference->heads_mmHg[k], plan.reference->flows_l_min[k]);
-    std::sort(measured.begin(), measured.end());
-    io::Table table{{"Q_l_min", "H_mmHg"}, {}};
-    for (const auto& [head, flow] : measured) table.rows.push_back({fmt::format("{}", flow), fmt::format("{}", head)});
-    series.push_back({write("hq-reference", table), "Q_l_min", "H_mmHg", plan.reference->description,
-                      io::PlotStyle::points});
+      measured.push_back({plan.reference->heads_mmHg[k], plan.reference->flows_l_min[k], 0.0, std::nullopt});
+    std::sort(measured.begin(), measured.end(), by_head);
+    series.push_back({write("hq-reference", flow_and_head(measured)), "Q_l_min", "H_mmHg",
+                      plan.reference->description, io::PlotStyle::points});
   }
   return series;
 }

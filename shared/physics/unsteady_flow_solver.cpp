@@ -227,10 +227,12 @@ FlowProblem<dim> CutUnsteadyFlowSolver<dim, Coords>::begin_step(double time_step
 template <int dim, fem::CoordinateSystem Coords>
 LinearSystem CutUnsteadyFlowSolver<dim, Coords>::step_system(const FlowProblem<dim>& problem) {
   ScopedTimer timer(diagnostics_.timings.assembly);
-  linear_step_part_ = linear_step_part(problem);
-  // An implicit step starts its iterations from u*: its first solve is already one of them.
+  LinearSystem linear_part = linear_step_part(problem);
+  // An implicit step starts its iterations from u*: its first solve is already one of them; only
+  // its iterations need the linear part again.
   const bool implicit = problem.convection && is_implicit(settings_.convection);
-  return with_convection(linear_step_part_, problem, stabilisation_velocity_,
+  if (implicit) linear_step_part_ = linear_part;
+  return with_convection(std::move(linear_part), problem, stabilisation_velocity_,
                          implicit ? settings_.nonlinear.linearisation : Linearisation::picard);
 }
 

@@ -222,8 +222,8 @@ class CutUnsteadyFlowSolver {
   FlowProblem<dim> begin_step(double time_step_s);
   /// The flow system of the step begun, around the extrapolated convection velocity u*: the
   /// semi-implicit step's, or the first iteration of an implicit one (linearised as
-  /// settings().nonlinear says, from the guess u*). Keeps the terms that do not depend on the
-  /// convection velocity for the step's iterations.
+  /// settings().nonlinear says, from the guess u*). An implicit step keeps the terms that do not
+  /// depend on the convection velocity for its iterations.
   LinearSystem step_system(const FlowProblem<dim>& problem);
   /// The flow system of the step begun, linearised around an iterate of u^{n+1} (flow layout) as
   /// settings().nonlinear says (Picard or Newton): the iterations of an implicit step, after
@@ -294,7 +294,7 @@ class CutUnsteadyFlowSolver {
   double time_derivative_coefficient_ = 0.0;
   Eigen::VectorXd history_;
   Eigen::VectorXd stabilisation_velocity_;
-  /// Of the step begun: u^n on the new dofs and |Ω^f(t^n)|, and linear_step_part().
+  /// Of the step begun: u^n on the new dofs and |Ω^f(t^n)|, and (implicit steps) linear_step_part().
   Eigen::VectorXd current_velocity_;
   LinearSystem linear_step_part_;
   double volume_before_step_ = 0.0;
