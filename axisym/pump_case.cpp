@@ -73,12 +73,13 @@ void declare_pump_keys(config::Schema& schema) {
   add(flag("scene.magnet_ring", true, "model the magnet ring (a rigid body moving with the holder)"));
   add(flag("scene.convection", true, "Navier-Stokes (false: unsteady Stokes)"));
   add(flag("contact.enabled", true, "relaxed penalty contact of the membrane with the flanges (Eqs. 3.41-3.45)"));
-  // eps_c = 0.2 mm is the layer of the thesis's nominal J-shape point, gamma_c0 = 5e5 Pa the top of
-  // the range verified by contact-wall: with 0.1 mm and 1e5 Pa the J-shape membrane at 120 Hz,
-  // 1.06 mm crosses the lower flange (axisym/README.md, J-shape).
+  // eps_c = 0.2 mm is the layer of the thesis's nominal J-shape point. The layer holds at most
+  // gamma_c0 eps_c / h of traction (h ~ 0.2 mm at the default mesh's flanges): with 5e5 Pa, 0.5 MPa,
+  // the J-shape membrane tip at 120 Hz, 1.06 mm (Newmark) presses through it and crosses the lower
+  // flange; 5e6 Pa holds it (axisym/README.md, J-shape), and contact-wall verifies 5e4-5e6 Pa.
   add(real("contact.eps_c", "mm", units::mm, 0.2, Range::positive(), "contact layer thickness eps_c (thesis 0.05-0.2 mm)"));
-  add(real("contact.gamma_c0", "Pa", 1.0, 5e5, Range::positive(),
-           "contact penalty gamma_c0 (verified against crossing for 5e4-5e5 Pa, contact-wall case)"));
+  add(real("contact.gamma_c0", "Pa", 1.0, 5e6, Range::positive(),
+           "contact penalty gamma_c0 (verified against crossing for 5e4-5e6 Pa, contact-wall case)"));
   add(flag("output.timeseries", true, "write timeseries.csv"));
   add(integer("output.fields_every", PumpCase{}.fields_every_steps, Range::closed(0, 1000000),
               "write the fluid and membrane fields for ParaView (fields.pvd, fields/*.vtu) at t = 0 and every N "

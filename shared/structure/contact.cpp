@@ -292,11 +292,17 @@ void ContactModel<dim, Coords>::check_penetration(const Eigen::VectorXd& displac
   if (nearest.gap >= 0.0) return;
   const Point<dim>& reference = position(nearest.point);
   const Point<dim> current = reference + displacement_at(nearest.point, displacement);
-  // NumericalFailure prefixes the time.
+  // NumericalFailure prefixes the time. The penalty spring pushes back with at most its layer
+  // capacity gamma_c eps_c before the wall is reached: a drive that presses harder goes through.
+  const std::string capacity =
+      parameters_.penalty > 0.0 ? fmt::format(" (the contact layer holds at most gamma_c0 eps_c / h = {:.4g} kPa of "
+                                              "traction; a larger gamma_c0 holds more)",
+                                              1e-3 * parameters_.stiffness() * parameters_.layer)
+                                : std::string();
   throw NumericalFailure(time, fmt::format("the structure crossed the wall '{}': its boundary point of reference "
-                                           "position {}, now at {}, is {:.4g} mm beyond the wall",
+                                           "position {}, now at {}, is {:.4g} mm beyond the wall{}",
                                            walls_[nearest.wall]->name(), millimetres<dim>(reference),
-                                           millimetres<dim>(current), -1e3 * nearest.gap));
+                                           millimetres<dim>(current), -1e3 * nearest.gap, capacity));
 }
 
 template class PlaneWall<2>;

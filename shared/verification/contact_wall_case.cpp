@@ -115,9 +115,10 @@ verify::Report contact_wall(Effort effort) {
 
   // The layer holds at most the traction gamma_c0 eps_c / h before the plate reaches the flange;
   // gamma_c0 = 5e3 Pa (5e4 dyne/cm^2) gives 2.5 and 5 kPa with the two thinner layers, below the
-  // traction the plate needs there, so only the range read in Pa, [5e4, 5e5], must hold.
+  // traction the plate needs there, so only the range read in Pa, [5e4, 5e5], and the pump's
+  // default 5e6 (whose capacity a J-shape pump head needs, axisym/README.md) must hold.
   constexpr double weakest_asserted_penalty = 5e4;
-  const std::vector<double> penalties = full ? std::vector{5e3, 5e4, 5e5} : std::vector{5e4};
+  const std::vector<double> penalties = full ? std::vector{5e3, 5e4, 5e5, 5e6} : std::vector{5e4};
   const std::vector<double> layers = full ? std::vector{0.05e-3, 0.1e-3, 0.2e-3} : std::vector{0.1e-3};
   report.notes.push_back("gamma_c0 [Pa] | eps_c [mm] | layer capacity gamma_c0 eps_c / h [kPa] | min Delta [mm] | "
                          "max eps_c - Delta [mm] | max chi [kPa] | max force [N] | final force [N] | max active area [mm^2]");

@@ -7,7 +7,7 @@
 /// rising by 1 mm over the plate towards the holder. The holder stroke exceeds the gap at the
 /// inner edge by 0.5 mm, so the plate must bend against the flange; a flat inferior flange lies
 /// 1 mm below. Stepped with the thesis's backward scheme and the contact of Gamma^c(d^n).
-///   - with contact, gamma_c0 in {5e4, 5e5} Pa and eps_c in {0.05, 0.1, 0.2} mm (h = 0.1 mm), the
+///   - with contact, gamma_c0 in {5e4, 5e5, 5e6} Pa and eps_c in {0.05, 0.1, 0.2} mm (h = 0.1 mm), the
 ///     plate never crosses the flange: min Delta > 0. Min gap, largest traction, contact force and
 ///     active area are tabulated for every combination, also for gamma_c0 = 5e3 Pa, which is
 ///     reported but not asserted: the layer then holds at most gamma_c0 eps_c / h = 2.5 or 5 kPa

@@ -200,7 +200,7 @@ TEST(ContactModel, CrossingTheWallIsANumericalFailureNamingWallPlaceAndDepth) {
   const auto mesh = mesh::structured_simplex_mesh<2>({0.0, 0.0}, {4e-3, 1e-3}, {4, 1});
   const fem::DofMap<2> dofs(mesh, 2);
   const auto wall = std::make_shared<PlaneWall<2>>("inferior flange", Point<2>(0.0, -0.1e-3), Vector<2>(0.0, -1.0));
-  const ContactModel<2> contact(dofs, {wall}, {.penalty = 0.0, .layer = 1e-4, .mesh_size = 1e-4});
+  const ContactModel<2> contact(dofs, {wall}, {.penalty = 1e4, .layer = 1e-4, .mesh_size = 1e-4});
   // bent down, x^2 / (4 mm)^2 * 0.35 mm: the corner (4, 0) mm ends 0.25 mm beyond the wall
   const Eigen::VectorXd d = interpolate_displacement<2>(dofs, [](const Point<2>& x) {
     return Vector<2>(0.0, -0.35e-3 * x[0] * x[0] / 16e-6);
@@ -216,6 +216,8 @@ TEST(ContactModel, CrossingTheWallIsANumericalFailureNamingWallPlaceAndDepth) {
     EXPECT_NE(message.find("inferior flange"), std::string::npos);
     EXPECT_NE(message.find("(4.0000, 0.0000) mm"), std::string::npos);
     EXPECT_NE(message.find("0.25 mm beyond"), std::string::npos);
+    // gamma_c0 / h * eps_c = 1e4 Pa / 0.1 mm * 0.1 mm
+    EXPECT_NE(message.find("at most gamma_c0 eps_c / h = 10 kPa"), std::string::npos);
   }
   EXPECT_THROW(ContactModel<2>(dofs, {wall}, {.penalty = 1e4, .layer = 1e-4, .mesh_size = 0.0}), std::invalid_argument);
 }
