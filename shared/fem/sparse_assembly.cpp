@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <numeric>
 #include <stdexcept>
 
 namespace wmbp::fem {
@@ -79,11 +80,15 @@ void MatrixAssembler::add(std::span<const Index> rows, std::span<const Index> co
   const Index* outer = matrix_->outerIndexPtr();
   const Index* inner = matrix_->innerIndexPtr();
   double* values = matrix_->valuePtr();
+  row_order_.resize(rows.size());
+  std::iota(row_order_.begin(), row_order_.end(), 0);
+  std::ranges::sort(row_order_, {}, [&](int i) { return rows[i]; });
   for (std::size_t j = 0; j < cols.size(); ++j) {
-    const Index* column_begin = inner + outer[cols[j]];
+    const Index* entry = inner + outer[cols[j]];
     const Index* column_end = inner + outer[cols[j] + 1];
-    for (std::size_t i = 0; i < rows.size(); ++i) {
-      const Index* entry = std::lower_bound(column_begin, column_end, rows[i]);
+    for (const int i : row_order_) {
+      // a repeated row (shared dofs of a joint facet basis) finds the same entry again
+      while (entry != column_end && *entry < rows[i]) ++entry;
       if (entry == column_end || *entry != rows[i])
         throw std::logic_error(fmt::format("entry ({}, {}) is not in the sparsity pattern", rows[i], cols[j]));
       values[entry - inner] += local(Eigen::Index(i), Eigen::Index(j));

@@ -38,8 +38,10 @@ template <int dim>
 void couple_facet_neighbours(SparsityBuilder& pattern, const DofMap<dim>& dofs,
                              std::span<const Index> facets, const BlockLayout& layout);
 
-/// Adds local matrices into a matrix with a fixed compressed pattern; each entry is found by
-/// binary search in its column. Adding outside the pattern throws std::logic_error.
+/// Adds local matrices into a matrix with a fixed compressed pattern. The local rows are visited in
+/// ascending order, so each column of the pattern is walked once, forward, to find all of them
+/// (rather than a binary search per entry: the scatter was a fifth of a pump step). Adding outside
+/// the pattern throws std::logic_error.
 class MatrixAssembler {
  public:
   explicit MatrixAssembler(Eigen::SparseMatrix<double>& matrix);
@@ -51,6 +53,7 @@ class MatrixAssembler {
 
  private:
   Eigen::SparseMatrix<double>* matrix_;
+  std::vector<int> row_order_;  // local row indices by ascending global row (scratch of add)
 };
 
 /// global(dofs[i]) += local(i).
