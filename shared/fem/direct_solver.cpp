@@ -135,10 +135,14 @@ void DirectSolver::factorize(const Eigen::SparseMatrix<double>& matrix, double t
   self.factorized = true;
 }
 
-Eigen::VectorXd DirectSolver::solve(const Eigen::VectorXd& rhs) const {
-  const auto& self = *implementation_;
+Eigen::VectorXd DirectSolver::solve(const Eigen::VectorXd& rhs, Refinement refinement) const {
+  auto& self = *implementation_;
   if (!self.factorized) throw std::logic_error("DirectSolver::solve before a successful factorize");
+  auto& control = self.lu.umfpackControl();
+  const double refinement_steps = control(UMFPACK_IRSTEP);
+  if (refinement == Refinement::none) control(UMFPACK_IRSTEP) = 0;
   Eigen::VectorXd solution = self.lu.solve(rhs);
+  control(UMFPACK_IRSTEP) = refinement_steps;
   if (self.lu.info() != Eigen::Success || !solution.allFinite())
     throw NumericalFailure(self.time_s, "UMFPACK solve gave a non-finite solution: " + describe(self.matrix));
   return solution;

@@ -10,6 +10,11 @@
 
 namespace wmbp::fem {
 
+/// Whether a solve runs UMFPACK's iterative refinement (up to two steps of residual and triangular
+/// solves, which recover the accuracy the unscaled pivoting loses) or is a bare pair of triangular
+/// solves, for iterations that refine by themselves (corrections of a kept factorisation).
+enum class Refinement { iterative, none };
+
 class DirectSolver {
  public:
   DirectSolver();
@@ -24,7 +29,7 @@ class DirectSolver {
   void factorize(const Eigen::SparseMatrix<double>& matrix, double time_s = 0.0);
 
   /// Solves A x = rhs with the last factorisation; NumericalFailure if the result is not finite.
-  Eigen::VectorXd solve(const Eigen::VectorXd& rhs) const;
+  Eigen::VectorXd solve(const Eigen::VectorXd& rhs, Refinement refinement = Refinement::iterative) const;
 
   /// Whether factorize succeeded at least once.
   bool factorized() const;

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <numeric>
 
 namespace wmbp::fem {
@@ -125,6 +126,27 @@ TEST(FemDirectSolver, ReusesTheFactorisationAndTheSymbolicAnalysis) {
   matrix *= 2.0;  // same pattern, new values
   solver.factorize(matrix);
   EXPECT_NEAR((solver.solve(b) - 0.5 * x1).norm(), 0.0, 1e-12);
+}
+
+TEST(FemDirectSolver, RefinementCanBeSkippedPerSolve) {
+  LinearSystem system;
+  // rows scaled over 12 orders of magnitude, as the fluid and structure rows of an FSI system are:
+  // the unscaled pivoting then leaves an error that UMFPACK's refinement removes
+  Eigen::VectorXd row_scale(system.stiffness.rows());
+  for (Index i = 0; i < row_scale.size(); ++i) row_scale[i] = std::pow(10.0, 3.0 * (i % 5));
+  const Eigen::SparseMatrix<double> matrix = row_scale.asDiagonal() * (system.stiffness + system.mass);
+  DirectSolver solver;
+  solver.factorize(matrix);
+  const Eigen::VectorXd x = Eigen::VectorXd::LinSpaced(matrix.rows(), -1.0, 2.0);
+  const Eigen::VectorXd b = matrix * x;
+  const Eigen::VectorXd refined = solver.solve(b);
+  const Eigen::VectorXd bare = solver.solve(b, Refinement::none);
+  std::printf("error refined %.3e, without refinement %.3e\n", (refined - x).norm() / x.norm(), (bare - x).norm() / x.norm());
+  EXPECT_LT((refined - x).norm(), 1e-12 * x.norm());
+  EXPECT_LT((bare - x).norm(), 1e-9 * x.norm());
+  EXPECT_NE((bare - refined).norm(), 0.0);
+  // the next solve refines again
+  EXPECT_EQ((solver.solve(b) - refined).norm(), 0.0);
 }
 
 TEST(FemDirectSolver, SingularMatrixIsANumericalFailureWithADiagnosis) {
