@@ -104,13 +104,13 @@ std::optional<std::string> unsettled_flow_note(const json& summary) {
   if (std::abs(last - before) <= settled_tolerance * std::abs(last)) return std::nullopt;
   const json& later = summary["flow_rate_later_periods"]["periods"];
   const json& error = summary["flow_rate_later_periods_standard_error_l_min"];
+  const double mean = summary["flow_rate_later_periods_mean_l_min"].get<double>();
   return fmt::format("The flow is not periodic: Q = {:.3f} l/min over the last period, {:.3f} over the one before "
-                     "(more than {:.0f} % apart). Over periods {}-{} Q = {:.3f}{} l/min "
+                     "(more than {:.0f} % apart). Over periods {}-{} Q = {} "
                      "(flow_rate_later_periods_* in summary.json); more periods (numerics.periods) narrow it.",
                      last, before, 100 * settled_tolerance, later[0].get<int>(), later[1].get<int>(),
-                     summary["flow_rate_later_periods_mean_l_min"].get<double>(),
-                     error.is_null() ? std::string(" (too few periods for a standard error)")
-                                     : fmt::format(" ± {:.3f} (standard error)", error.get<double>()));
+                     error.is_null() ? fmt::format("{:.3f} l/min (too few periods for a standard error)", mean)
+                                     : fmt::format("{:.3f} ± {:.3f} l/min (standard error)", mean, error.get<double>()));
 }
 
 /// A JSON number, or null if empty.

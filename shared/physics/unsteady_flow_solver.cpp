@@ -58,7 +58,7 @@ int iterate_implicit_step(Eigen::VectorXd& solution, Eigen::Index n_velocity, co
 Eigen::VectorXd corrected_iterate(const LinearSystem& system, const Eigen::VectorXd& iterate,
                                   const fem::DirectSolver& factorisation) {
   // The iteration refines the iterate itself: UMFPACK's refinement steps would only add solves
-  // (a fifth of the flat pump's solve time, for the same flow to 4e-7).
+  // (14 % of the flat pump's solve time; the same flow to 3e-11).
   return iterate + factorisation.solve(system.rhs - system.matrix * iterate, fem::Refinement::none);
 }
 

@@ -9,7 +9,7 @@ wmbp_add_test(axisym_pump_run_test SOURCES pump_run_test.cpp LIBS wmbp_axisym)
 wmbp_add_test(axisym_user_geometry_test SOURCES user_geometry_test.cpp LIBS wmbp_axisym)
 # The fields for ParaView carry the solver's own values (inlet flux, no slip, axis, holder motion).
 wmbp_add_test(axisym_pump_fields_test SOURCES pump_fields_test.cpp LIBS wmbp_axisym)
-wmbp_add_test(axisym_pump_cli_test SOURCES pump_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
+wmbp_add_test(axisym_pump_cli_test SOURCES pump_cli_test.cpp LIBS nlohmann_json::nlohmann_json fmt::fmt)
 add_dependencies(axisym_pump_cli_test wmbp)
 # Checkpoint, interruption and resume of `wmbp run` (one fast period several times, ~1 min).
 wmbp_add_test(axisym_pump_checkpoint_cli_test SOURCES pump_checkpoint_cli_test.cpp LIBS nlohmann_json::nlohmann_json)

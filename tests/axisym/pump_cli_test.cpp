@@ -17,6 +17,7 @@
 //   - a bad value exits 2 before anything is written.
 #include "../cli/cli_harness.hpp"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -87,7 +88,10 @@ TEST(PumpRun, ReportsTheFlowOfEveryPeriodAndWhetherItIsPeriodic) {
   const bool periodic = std::abs(last - before) <= 0.05 * std::abs(last);
   EXPECT_EQ(result.out.find("The flow is not periodic") == std::string::npos, periodic) << result.out;
   if (!periodic) {
-    EXPECT_NE(result.out.find("Over periods 3-5 Q = "), std::string::npos) << result.out;
+    const std::string mean_and_error =
+        fmt::format("Over periods 3-5 Q = {:.3f} ± {:.3f} l/min (standard error)", mean,
+                    summary["flow_rate_later_periods_standard_error_l_min"].get<double>());
+    EXPECT_NE(result.out.find(mean_and_error), std::string::npos) << result.out;
   }
 }
 
