@@ -100,6 +100,10 @@ struct DirectSolver::Implementation {
     // 1.2x the fill and 1.6x the flops (2D FSI, 10k unknowns), for the same residual after
     // UMFPACK's iterative refinement.
     lu.umfpackControl()(UMFPACK_SCALE) = UMFPACK_SCALE_NONE;
+    // CHOLMOD's choice of fill-reducing ordering: AMD, and METIS's nested dissection where AMD's
+    // fill is large, whichever fills less. On the flat pump's monolithic systems (25k unknowns) it
+    // cut the solve time by 16 % against AMD alone, with the analysis done anew at every new cut.
+    lu.umfpackControl()(UMFPACK_ORDERING) = UMFPACK_ORDERING_CHOLMOD;
   }
 };
 

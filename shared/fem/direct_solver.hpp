@@ -1,9 +1,9 @@
 #pragma once
 /// Sparse LU by UMFPACK (through Eigen's UmfPackLU) for the 2D systems. One factorisation serves
 /// any number of right-hand sides; refactorising a matrix with the same pattern of nonzeros reuses
-/// the symbolic analysis (the fill-reducing ordering). Stored zeros are dropped before the
-/// analysis. The first solver keeps freed memory in the process and BLAS on one thread (see
-/// direct_solver.cpp). UMFPACK's headers stay inside direct_solver.cpp.
+/// the symbolic analysis (the fill-reducing ordering, AMD or METIS as CHOLMOD chooses). Stored
+/// zeros are dropped before the analysis. The first solver keeps freed memory in the process and
+/// BLAS on one thread (see direct_solver.cpp). UMFPACK's headers stay inside direct_solver.cpp.
 #include <Eigen/SparseCore>
 
 #include <memory>
@@ -29,6 +29,8 @@ class DirectSolver {
   void factorize(const Eigen::SparseMatrix<double>& matrix, double time_s = 0.0);
 
   /// Solves A x = rhs with the last factorisation; NumericalFailure if the result is not finite.
+  /// Not for concurrent calls on one solver: a solve without refinement switches UMFPACK's
+  /// refinement off for its duration.
   Eigen::VectorXd solve(const Eigen::VectorXd& rhs, Refinement refinement = Refinement::iterative) const;
 
   /// Whether factorize succeeded at least once.
