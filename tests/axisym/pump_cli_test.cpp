@@ -56,14 +56,15 @@ int rows(const fs::path& csv) {
 }
 
 TEST(PumpRun, ReportsTheFlowOfEveryPeriodAndWhetherItIsPeriodic) {
-  // Five coarse periods from rest (12 steps each): the per-period flows, the last of which is the
+  // Five coarse periods from rest (12 steps each), the stroke ramped up over the first four, so
+  // that the flow is still changing at the end: the per-period flows, the last of which is the
   // run's Q, the mean, range and standard error of the later half (periods 3 to 5: s / sqrt(3)
-  // times sqrt((1 + rho) / (1 - rho)), rho their lag-1 autocorrelation clipped to [0, 0.9]), and
-  // the note exactly when the last two differ by more than 5 %.
+  // times sqrt((1 + rho) / (1 - rho)), rho their lag-1 autocorrelation clipped to [0, 0.9]), and,
+  // the last two more than 5 % apart, the note that the flow is not periodic with that mean and error.
   const fs::path folder = scratch(), output = folder / "out";
   const Result result = wmbp("run " + source("data/cases/pump/flat-screening.yaml") +
                                  " --set mesh.refinement=0.5 --set numerics.periods=5 --set numerics.steps_per_period=12"
-                                 " --set operating_point.stroke_mm=0.5 --set output.fields_every=0 -o " + output.string(),
+                                 " --set numerics.ramp_periods=4 --set output.fields_every=0 -o " + output.string(),
                              folder);
   ASSERT_EQ(result.exit_code, 0) << result.err;
   const auto summary = nlohmann::json::parse(slurp(output / "summary.json"));
@@ -85,14 +86,12 @@ TEST(PumpRun, ReportsTheFlowOfEveryPeriodAndWhetherItIsPeriodic) {
   EXPECT_NEAR(later["lag1_autocorrelation"].get<double>(), rho, 1e-12);
   EXPECT_NEAR(summary["flow_rate_later_periods_standard_error_l_min"].get<double>(),
               std::sqrt(squares / 2.0 / 3.0 * (1.0 + rho) / (1.0 - rho)), 1e-12 * std::sqrt(squares));
-  const bool periodic = std::abs(last - before) <= 0.05 * std::abs(last);
-  EXPECT_EQ(result.out.find("The flow is not periodic") == std::string::npos, periodic) << result.out;
-  if (!periodic) {
-    const std::string mean_and_error =
-        fmt::format("Over periods 3-5 Q = {:.3f} ± {:.3f} l/min (standard error)", mean,
-                    summary["flow_rate_later_periods_standard_error_l_min"].get<double>());
-    EXPECT_NE(result.out.find(mean_and_error), std::string::npos) << result.out;
-  }
+  ASSERT_GT(std::abs(last - before), 0.05 * std::abs(last)) << "the ramped flow should still be changing";
+  const std::string mean_and_error =
+      fmt::format("The flow is not periodic: Q = {:.3f} l/min over the last period, {:.3f} over the one before "
+                  "(more than 5 % apart). Over periods 3-5 Q = {:.3f} ± {:.3f} l/min (standard error)",
+                  last, before, mean, summary["flow_rate_later_periods_standard_error_l_min"].get<double>());
+  EXPECT_NE(result.out.find(mean_and_error), std::string::npos) << result.out;
 }
 
 TEST(PumpRun, ImplicitConvectionGivesTheSameFlowByNewtonPicardOrModifiedNewton) {
