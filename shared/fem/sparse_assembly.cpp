@@ -77,9 +77,17 @@ MatrixAssembler::MatrixAssembler(Eigen::SparseMatrix<double>& matrix) : matrix_(
 
 void MatrixAssembler::add(std::span<const Index> rows, std::span<const Index> cols,
                           const Eigen::Ref<const Eigen::MatrixXd>& local) {
+  positions_.clear();
+  append_positions(rows, cols, positions_);
+  add_at(positions_, local);
+}
+
+void MatrixAssembler::append_positions(std::span<const Index> rows, std::span<const Index> cols,
+                                       std::vector<Index>& positions) {
   const Index* outer = matrix_->outerIndexPtr();
   const Index* inner = matrix_->innerIndexPtr();
-  double* values = matrix_->valuePtr();
+  const std::size_t start = positions.size();
+  positions.resize(start + rows.size() * cols.size());
   row_order_.resize(rows.size());
   std::iota(row_order_.begin(), row_order_.end(), 0);
   std::ranges::sort(row_order_, {}, [&](int i) { return rows[i]; });
@@ -91,9 +99,17 @@ void MatrixAssembler::add(std::span<const Index> rows, std::span<const Index> co
       while (entry != column_end && *entry < rows[i]) ++entry;
       if (entry == column_end || *entry != rows[i])
         throw std::logic_error(fmt::format("entry ({}, {}) is not in the sparsity pattern", rows[i], cols[j]));
-      values[entry - inner] += local(Eigen::Index(i), Eigen::Index(j));
+      positions[start + j * rows.size() + i] = Index(entry - inner);
     }
   }
+}
+
+void MatrixAssembler::add_at(std::span<const Index> positions, const Eigen::Ref<const Eigen::MatrixXd>& local) {
+  if (Eigen::Index(positions.size()) != local.size())
+    throw std::logic_error(fmt::format("{} positions for a {}x{} local matrix", positions.size(), local.rows(), local.cols()));
+  double* values = matrix_->valuePtr();
+  for (Eigen::Index j = 0; j < local.cols(); ++j)
+    for (Eigen::Index i = 0; i < local.rows(); ++i) values[positions[j * local.rows() + i]] += local(i, j);
 }
 
 void add_local_vector(Eigen::VectorXd& global, std::span<const Index> dofs, const Eigen::Ref<const Eigen::VectorXd>& local) {

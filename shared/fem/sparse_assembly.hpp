@@ -51,9 +51,17 @@ class MatrixAssembler {
   /// matrix(dofs[i], dofs[j]) += local(i, j).
   void add(std::span<const Index> dofs, const Eigen::Ref<const Eigen::MatrixXd>& local) { add(dofs, dofs, local); }
 
+  /// Appends where the entries (rows[i], cols[j]) lie in the matrix's value array, at
+  /// positions[start + j * rows.size() + i]: a pass that adds at the same rows again, into a matrix
+  /// of the same pattern, can then use add_at and skip the search.
+  void append_positions(std::span<const Index> rows, std::span<const Index> cols, std::vector<Index>& positions);
+  /// value[positions[j * local.rows() + i]] += local(i, j), positions from append_positions.
+  void add_at(std::span<const Index> positions, const Eigen::Ref<const Eigen::MatrixXd>& local);
+
  private:
   Eigen::SparseMatrix<double>* matrix_;
-  std::vector<int> row_order_;  // local row indices by ascending global row (scratch of add)
+  std::vector<int> row_order_;    // local row indices by ascending global row (scratch)
+  std::vector<Index> positions_;  // scratch of add
 };
 
 /// global(dofs[i]) += local(i).

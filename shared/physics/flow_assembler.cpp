@@ -6,21 +6,11 @@
 namespace wmbp::physics {
 namespace {
 
-// The kernels return (matrix, rhs), a matrix or a vector; one adder takes each.
-
 template <class Rows, class Unknowns>
 void add_local(fem::MatrixAssembler& assembler, LinearSystem& system, const Rows& rows,
                const LocalSystem<Unknowns>& local) {
   assembler.add(rows, local.matrix);
   fem::add_local_vector(system.rhs, rows, local.rhs);
-}
-
-template <class Rows, class Local>
-void add_local(fem::MatrixAssembler& assembler, LinearSystem& system, const Rows& rows, const Local& local) {
-  if constexpr (Local::ColsAtCompileTime == 1)
-    fem::add_local_vector(system.rhs, rows, local);
-  else
-    assembler.add(rows, local);
 }
 
 /// Adds the velocity and pressure blocks of a joint facet matrix, the only blocks a jump term
@@ -41,19 +31,43 @@ FlowAssembler<Space>::FlowAssembler(const typename Space::Geometry& geometry, co
     : space_(geometry), parameters_(parameters) {}
 
 template <FlowSpace Space>
-void FlowAssembler<Space>::add_stokes(LinearSystem& system) const {
+template <class CellTerm>
+void FlowAssembler<Space>::add_cell_terms(LinearSystem& system, const CellTerm& cell_term) const {
+  constexpr std::size_t n_entries = CellUnknowns<dim>::size * CellUnknowns<dim>::size;
+  const bool record = cell_positions_.empty();
+  if (record) positions_pattern_size_ = system.matrix.nonZeros();
+  // every system of the assembler has the flow pattern; a different one would need other positions
+  if (system.matrix.nonZeros() != positions_pattern_size_)
+    throw std::logic_error("flow assembly: the system's matrix does not have the flow pattern");
   fem::MatrixAssembler assembler(system.matrix);
-  space_.for_each_cell(
-      [&](const auto& values, const auto& rows) { assembler.add(rows, stokes_matrix(values, parameters_.fluid)); });
+  std::size_t start = 0;
+  space_.for_each_cell([&](const auto& values, const auto& rows) {
+    const auto local = cell_term(values, rows);
+    if (record) assembler.append_positions(rows, rows, cell_positions_);
+    if (start + n_entries > cell_positions_.size())
+      throw std::logic_error("flow assembly: more cells than on the first pass");
+    const std::span<const Index> positions(cell_positions_.data() + start, n_entries);
+    start += n_entries;
+    if constexpr (requires { local.rhs; }) {
+      assembler.add_at(positions, local.matrix);
+      fem::add_local_vector(system.rhs, rows, local.rhs);
+    } else {
+      assembler.add_at(positions, local);
+    }
+  });
+  if (start != cell_positions_.size()) throw std::logic_error("flow assembly: fewer cells than on the first pass");
+}
+
+template <FlowSpace Space>
+void FlowAssembler<Space>::add_stokes(LinearSystem& system) const {
+  add_cell_terms(system, [&](const auto& values, const auto&) { return stokes_matrix(values, parameters_.fluid); });
 }
 
 template <FlowSpace Space>
 void FlowAssembler<Space>::add_convection(LinearSystem& system, const Eigen::VectorXd& convective,
                                           Linearisation linearisation) const {
-  fem::MatrixAssembler assembler(system.matrix);
-  space_.for_each_cell([&](const auto& values, const auto& rows) {
-    add_local(assembler, system, rows,
-              convection_system(values, parameters_.fluid, gather<CellUnknowns<dim>>(convective, rows), linearisation));
+  add_cell_terms(system, [&](const auto& values, const auto& rows) {
+    return convection_system(values, parameters_.fluid, gather<CellUnknowns<dim>>(convective, rows), linearisation);
   });
 }
 
@@ -104,11 +118,9 @@ void FlowAssembler<Space>::add_nitsche(LinearSystem& system, const NitscheCondit
 template <FlowSpace Space>
 void FlowAssembler<Space>::add_time_derivative(LinearSystem& system, double coefficient,
                                                const Eigen::VectorXd& history) const {
-  fem::MatrixAssembler assembler(system.matrix);
-  space_.for_each_cell([&](const auto& values, const auto& rows) {
+  add_cell_terms(system, [&](const auto& values, const auto& rows) {
     const typename CellUnknowns<dim>::Matrix mass = mass_matrix(values, parameters_.fluid);
-    assembler.add(rows, (coefficient * mass).eval());
-    fem::add_local_vector(system.rhs, rows, (mass * gather<CellUnknowns<dim>>(history, rows)).eval());
+    return LocalSystem<CellUnknowns<dim>>{coefficient * mass, mass * gather<CellUnknowns<dim>>(history, rows)};
   });
 }
 

@@ -66,8 +66,17 @@ class FlowAssembler {
                         Linearisation linearisation = Linearisation::picard) const;
 
  private:
+  /// Adds `cell_term(values, rows)` (a local matrix, or a LocalSystem) of every cell. The cells
+  /// come in the same order with the same rows on every pass, so the positions of their entries in
+  /// the pattern are found on the first pass and kept (a step adds its convection once per
+  /// iteration; the search was most of a pass).
+  template <class CellTerm>
+  void add_cell_terms(LinearSystem& system, const CellTerm& cell_term) const;
+
   Space space_;
   FlowParameters parameters_;
+  mutable std::vector<Index> cell_positions_;  // entry positions of the cells' local matrices, in visit order
+  mutable Eigen::Index positions_pattern_size_ = 0;  // nonzeros of the matrix they were found in
 };
 
 template <int dim, fem::CoordinateSystem Coords>

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numeric>
+#include <span>
 
 namespace wmbp::fem {
 namespace {
@@ -101,6 +102,25 @@ TEST(FemAssembly, AddingOutsideThePatternIsRefused) {
   MatrixAssembler assembler(system.mass);
   const std::array<Index, 2> far_apart = {0, system.dofs.n_dofs() - 1};
   EXPECT_THROW(assembler.add(far_apart, Eigen::Matrix2d::Ones()), std::logic_error);
+}
+
+TEST(FemAssembly, KeptPositionsAddWhereTheSearchAdds) {
+  // non-square local blocks with a repeated row, as a joint facet basis has
+  LinearSystem system;
+  Eigen::SparseMatrix<double> searched = system.mass, kept = system.mass;
+  const std::array<Index, 3> rows = {8, 1, 8};
+  const std::array<Index, 2> cols = {8, 1};
+  Eigen::Matrix<double, 3, 2> local;
+  local << 1.0, 2.0, 3.0, 4.0, 5.0, 6.0;
+  MatrixAssembler by_search(searched), by_position(kept);
+  by_search.add(rows, cols, local);
+  std::vector<Index> positions = {42};  // appended after what is there
+  by_position.append_positions(rows, cols, positions);
+  ASSERT_EQ(positions.size(), 7u);
+  by_position.add_at(std::span<const Index>(positions).subspan(1), local);
+  EXPECT_EQ((Eigen::SparseMatrix<double>(kept - searched)).norm(), 0.0);
+  EXPECT_DOUBLE_EQ(kept.coeff(8, 8) - system.mass.coeff(8, 8), 1.0 + 5.0);
+  EXPECT_THROW(by_position.add_at(positions, local), std::logic_error);  // 7 positions for 6 entries
 }
 
 TEST(FemAssembly, DirichletEliminationKeepsSymmetryAndReproducesALinearHarmonicFunction) {
