@@ -1,5 +1,7 @@
 #include "cut/cell_cut.hpp"
 
+#include <algorithm>
+
 namespace wmbp::cut {
 
 template <int dim>
@@ -17,6 +19,28 @@ double CellCut<dim>::boundary_fluid_measure(ComponentId component, int cell_face
   for (const BoundaryFacet<dim>& facet : boundary)
     if (facet.component == component && facet.cell_facet == cell_facet) measure += facet.measure;
   return measure;
+}
+
+template <int dim>
+void CellCut<dim>::drop_component(ComponentId k, bool keep_body_pieces) {
+  const auto renumber = [k](auto& piece) {
+    if (piece.component > k) --piece.component;
+  };
+  for (const SubSimplex<dim>& piece : fluid)
+    if (piece.component == k) {
+      fluid_measure -= piece.measure;
+      body_measure += piece.measure;
+      if (keep_body_pieces) body.push_back({piece.vertices, 0, piece.measure});
+    }
+  for (const InterfaceFacet<dim>& facet : interface)
+    if (facet.component == k) interface_measure -= facet.measure;
+  std::erase_if(fluid, [k](const SubSimplex<dim>& piece) { return piece.component == k; });
+  std::erase_if(interface, [k](const InterfaceFacet<dim>& facet) { return facet.component == k; });
+  std::erase_if(boundary, [k](const BoundaryFacet<dim>& facet) { return facet.component == k; });
+  std::for_each(fluid.begin(), fluid.end(), renumber);
+  std::for_each(interface.begin(), interface.end(), renumber);
+  std::for_each(boundary.begin(), boundary.end(), renumber);
+  if (--component_count == 0) kind = CellKind::hidden;
 }
 
 template <int dim>

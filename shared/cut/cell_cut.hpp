@@ -92,6 +92,11 @@ struct CellCut {
   /// [m^(dim-1)].
   double boundary_fluid_measure(ComponentId component, int cell_facet) const;
 
+  /// Gives component k to the body: its fluid pieces (kept as body pieces if keep_body_pieces),
+  /// interface and facet pieces go, and the components above k are numbered one lower; a cell
+  /// left without fluid becomes hidden. For fluid pockets that no neighbour shares (FluidDomain).
+  void drop_component(ComponentId k, bool keep_body_pieces);
+
   /// Forget the cut, keeping the allocated memory for the next cell.
   void clear();
 };

@@ -46,6 +46,10 @@ void FluidDomain<dim>::update(const levelset::LevelSet<dim>& bodies) {
   classify_and_cut(bodies);
   list_active_cells();
   join_across_facets();
+  if (drop_unshared_components()) {
+    list_active_cells();
+    join_across_facets();
+  }
   number_dofs();
 }
 
@@ -166,6 +170,34 @@ void FluidDomain<dim>::join_across_facets() {
           slots_.unite(a_plus * vertices_per_cell + on_plus, a_minus * vertices_per_cell + on_minus);
       }
   }
+}
+
+/// A fluid component of a cut cell that shares no facet with another active cell is a pocket
+/// closed by the bodies within one cell (a sliver between two bodies, or between a body and a
+/// wall, thinner than the mesh resolves). Its dofs would be its own: the pressure there is fixed
+/// by nothing (UMFPACK returned 7e16 Pa on the J-shape pump at refinement 1.6, and the Newton
+/// iteration of that step diverged), and the ghost penalty cannot reach it. It goes to the body,
+/// as the cells that bodies cover do.
+template <int dim>
+bool FluidDomain<dim>::drop_unshared_components() {
+  std::vector<bool> shared(n_active(), false);
+  for (const FluidFacet& facet : facets_) shared[facet.sides[0]] = shared[facet.sides[1]] = true;
+  bool dropped = false;
+  for (Index c = 0; c < mesh_->n_cells(); ++c) {
+    if (kind(c) != CellKind::cut) continue;
+    CellCut<dim>& cell_cut = cuts_[cut_of_cell_[c]];
+    for (int k = component_count(c) - 1; k >= 0; --k)
+      if (!shared[first_active_[c] + k]) {
+        cell_cut.drop_component(ComponentId(k), cutter_.options().keep_body_pieces);
+        dropped = true;
+      }
+    if (cell_cut.kind == CellKind::hidden) {
+      kind_[c] = static_cast<std::uint8_t>(CellKind::hidden);
+      cut_of_cell_[c] = -1;
+      --n_cut_;
+    }
+  }
+  return dropped;
 }
 
 template <int dim>

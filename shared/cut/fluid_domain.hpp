@@ -157,6 +157,7 @@ class FluidDomain {
   void classify_and_cut(const levelset::LevelSet<dim>& bodies);
   void list_active_cells();
   void join_across_facets();
+  bool drop_unshared_components();
   bool share_fluid(Index cell, ComponentId component, int local_facet, Index other_cell,
                    ComponentId other_component, int other_local_facet) const;
   void number_dofs();

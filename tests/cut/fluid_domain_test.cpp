@@ -14,6 +14,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <memory>
 #include <numbers>
 #include <set>
@@ -220,6 +221,45 @@ TEST(CutMeshClosure, ThinWallDomainIsClosed3d) {
 TEST(CutMeshClosure, RefinedBallDomainIsClosed3d) {
   // a small ball on a coarse mesh: its cells are refined, their neighbours are not
   expect_closed_domain<3>(levelset::Ball<3>(Point<3>(0.52, 0.47, 0.5), 0.11), 4);
+}
+
+/// Fluid that the bodies close off within one cell shares no facet with the rest: its dofs would
+/// be its own, with nothing to fix its pressure. Here two boxes cut the corner (1, 0), which one
+/// triangle of the uniform split holds, off from the strip x < 0.33: the corner cell goes to the
+/// body, its corner vertex is hidden, and the strip's domain stays closed.
+TEST(CutMeshPocket, AFluidPocketInsideOneCellGoesToTheBody) {
+  const double side = 0.02, strip = 0.33;  // the pocket [1 - side, 1] x [0, side] in cells of 0.1
+  const levelset::Union<2> bodies(
+      {std::make_shared<levelset::Box<2>>(Point<2>(strip, -1.0), Point<2>(1.0 - side, 2.0)),
+       std::make_shared<levelset::Box<2>>(Point<2>(strip, side), Point<2>(2.0, 2.0))});
+  const auto mesh = mesh::unit_box_mesh<2>(10);
+  FluidDomain<2> domain(mesh);
+  domain.update(bodies);
+
+  Index corner = 0;
+  while ((mesh.vertex(corner) - Point<2>(1.0, 0.0)).norm() > 1e-12) ++corner;
+  std::vector<Index> corner_cells;
+  for (Index c = 0; c < mesh.n_cells(); ++c)
+    if (std::ranges::count(mesh.cell(c), corner) > 0) corner_cells.push_back(c);
+  ASSERT_EQ(corner_cells.size(), 1u);
+  EXPECT_EQ(domain.kind(corner_cells[0]), CellKind::hidden);
+  EXPECT_EQ(domain.component_count(corner_cells[0]), 0);
+  EXPECT_TRUE(domain.is_hidden(corner));
+
+  std::vector<bool> on_a_facet(domain.n_active(), false);
+  for (const FluidFacet& facet : domain.facets()) on_a_facet[facet.sides[0]] = on_a_facet[facet.sides[1]] = true;
+  EXPECT_EQ(std::ranges::count(on_a_facet, false), 0);
+  FluidQuadrature<2> quadrature(1);
+  quadrature.rebuild(domain);
+  double area = 0.0;
+  for (ActiveIndex a = 0; a < domain.n_active(); ++a) {
+    if (const fem::Quadrature<2>* rule = quadrature.cut_cell_rule(a))
+      for (const double w : rule->weights) area += w;
+    else
+      area += mesh.cell_measure(domain.active_cell(a).cell);
+  }
+  EXPECT_NEAR(area, strip, 1e-12);
+  expect_closed_domain(bodies, 10);
 }
 
 TEST(CutMeshUpdate, ReusedDomainEqualsAFreshOne) {
