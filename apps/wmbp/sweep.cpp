@@ -273,9 +273,12 @@ json sweep_summary(const SweepPlan& plan, const std::vector<PointResult>& result
 /// periods with its standard error as horizontal bars (the settled flow need not be periodic).
 std::vector<io::PlotSeries> hq_series(const SweepPlan& plan, const std::vector<PointResult>& results,
                                       const fs::path& directory) {
+  struct LaterPeriodsFlow {
+    double mean_l_min, standard_error_l_min;
+  };
   struct HqPoint {
-    double head_mmHg, flow_l_min, later_mean_l_min;
-    std::optional<double> later_standard_error_l_min;
+    double head_mmHg, flow_l_min;
+    std::optional<LaterPeriodsFlow> later;  ///< none for measured points, or too few periods
   };
   std::vector<std::string> labels;
   std::map<std::string, std::vector<HqPoint>> curves;
@@ -288,9 +291,10 @@ std::vector<io::PlotSeries> hq_series(const SweepPlan& plan, const std::vector<P
     const std::string label = others.empty() ? "simulated" : fmt::format("simulated, {}", fmt::join(others, ", "));
     if (!curves.count(label)) labels.push_back(label);
     const json& error = summary.value("flow_rate_later_periods_standard_error_l_min", json());
-    curves[label].push_back({summary["operating_point"]["H_mmHg"].get<double>(), summary["flow_rate_l_min"].get<double>(),
-                             summary.value("flow_rate_later_periods_mean_l_min", 0.0),
-                             error.is_number() ? std::optional(error.get<double>()) : std::nullopt});
+    std::optional<LaterPeriodsFlow> later;
+    if (error.is_number()) later = {summary["flow_rate_later_periods_mean_l_min"].get<double>(), error.get<double>()};
+    curves[label].push_back(
+        {summary["operating_point"]["H_mmHg"].get<double>(), summary["flow_rate_l_min"].get<double>(), later});
   }
   const auto by_head = [](const HqPoint& a, const HqPoint& b) { return a.head_mmHg < b.head_mmHg; };
   const auto write = [&](const std::string& stem, const io::Table& table) {
@@ -308,12 +312,11 @@ std::vector<io::PlotSeries> hq_series(const SweepPlan& plan, const std::vector<P
     std::sort(points.begin(), points.end(), by_head);
     series.push_back({write(fmt::format("hq-{}", i + 1), flow_and_head(points)), "Q_l_min", "H_mmHg",
                       labels[i] + ", last period", io::PlotStyle::lines_and_points});
-    if (!std::all_of(points.begin(), points.end(), [](const HqPoint& p) { return p.later_standard_error_l_min; }))
-      continue;
+    if (!std::all_of(points.begin(), points.end(), [](const HqPoint& p) { return p.later.has_value(); })) continue;
     io::Table later{{"Q_l_min", "H_mmHg", "Q_standard_error_l_min"}, {}};
     for (const HqPoint& p : points)
-      later.rows.push_back({fmt::format("{}", p.later_mean_l_min), fmt::format("{}", p.head_mmHg),
-                            fmt::format("{}", *p.later_standard_error_l_min)});
+      later.rows.push_back({fmt::format("{}", p.later->mean_l_min), fmt::format("{}", p.head_mmHg),
+                            fmt::format("{}", p.later->standard_error_l_min)});
     series.push_back({write(fmt::format("hq-{}-later-periods", i + 1), later), "Q_l_min", "H_mmHg",
                       labels[i] + ", mean of the later periods ± standard error", io::PlotStyle::lines_and_points,
                       "Q_standard_error_l_min"});
@@ -321,7 +324,7 @@ std::vector<io::PlotSeries> hq_series(const SweepPlan& plan, const std::vector<P
   if (plan.reference) {
     std::vector<HqPoint> measured;
     for (std::size_t k = 0; k < plan.reference->heads_mmHg.size(); ++k)
-      measured.push_back({plan.reference->heads_mmHg[k], plan.reference->flows_l_min[k], 0.0, std::nullopt});
+      measured.push_back({plan.reference->heads_mmHg[k], plan.reference->flows_l_min[k], std::nullopt});
     std::sort(measured.begin(), measured.end(), by_head);
     series.push_back({write("hq-reference", flow_and_head(measured)), "Q_l_min", "H_mmHg",
                       plan.reference->description, io::PlotStyle::points});
