@@ -92,32 +92,45 @@ json blood_damage_summary(std::span<const pump::BloodDamageSample<2>> samples, d
           {"membrane_von_mises_mean_MPa", 1e-6 * d.mean_von_mises_Pa}};
 }
 
+/// The mean outflow of every period [l/min] and the statistics of the later ones.
+struct PeriodFlows {
+  std::vector<double> per_period_l_min;
+  pump::LaterPeriods later;
+};
+
+PeriodFlows period_flows(std::span<const pump::PumpSample> samples, const PumpCase& settings) {
+  std::vector<double> per_period = pump::mean_outlet_flow_per_period(samples, settings.operating_point.period_s());
+  for (double& q : per_period) q *= to_l_min;
+  const pump::LaterPeriods later = pump::later_periods(per_period);
+  return {std::move(per_period), later};
+}
+
 /// A note when the mean outflow of the last period differs from the one before by more than 5 % of
 /// its value: the last period's Q is a transient (the flow from rest takes several periods) or one
 /// sample of a flow that is not periodic (axisym/README.md), and the mean of the later periods
 /// with its standard error is the figure to use.
-std::optional<std::string> unsettled_flow_note(const json& summary) {
-  const json& flow_per_period = summary["flow_rate_per_period_l_min"];
-  const std::size_t n = flow_per_period.size();
+std::optional<std::string> unsettled_flow_note(const PeriodFlows& flows) {
+  const std::vector<double>& per_period = flows.per_period_l_min;
+  const std::size_t n = per_period.size();
   if (n < 2) return std::nullopt;
-  const double last = flow_per_period[n - 1].get<double>(), before = flow_per_period[n - 2].get<double>();
+  const double last = per_period[n - 1], before = per_period[n - 2];
   if (std::abs(last - before) <= settled_tolerance * std::abs(last)) return std::nullopt;
-  const json& later = summary["flow_rate_later_periods"]["periods"];
-  const json& error = summary["flow_rate_later_periods_standard_error_l_min"];
-  const double mean = summary["flow_rate_later_periods_mean_l_min"].get<double>();
+  const pump::LaterPeriods& later = flows.later;
   return fmt::format("The flow is not periodic: Q = {:.3f} l/min over the last period, {:.3f} over the one before "
                      "(more than {:.0f} % apart). Over periods {}-{} Q = {} "
                      "(flow_rate_later_periods_* in summary.json); more periods (numerics.periods) narrow it.",
-                     last, before, 100 * settled_tolerance, later[0].get<int>(), later[1].get<int>(),
-                     error.is_null() ? fmt::format("{:.3f} l/min (too few periods for a standard error)", mean)
-                                     : fmt::format("{:.3f} ± {:.3f} l/min (standard error)", mean, error.get<double>()));
+                     last, before, 100 * settled_tolerance, later.first, later.last,
+                     later.standard_error
+                         ? fmt::format("{:.3f} ± {:.3f} l/min (standard error)", later.mean, *later.standard_error)
+                         : fmt::format("{:.3f} l/min (too few periods for a standard error)", later.mean));
 }
 
 /// A JSON number, or null if empty.
 json optional_number(const std::optional<double>& value) { return value ? json(*value) : json(nullptr); }
 
-json pump_summary(std::span<const pump::PumpSample> samples, std::span<const pump::BloodDamageSample<2>> blood_damage,
-                  const pump::CrossSection& section, const PumpCase& settings) {
+json pump_summary(std::span<const pump::PumpSample> samples, const PeriodFlows& flows,
+                  std::span<const pump::BloodDamageSample<2>> blood_damage, const pump::CrossSection& section,
+                  const PumpCase& settings) {
   const pump::PeriodBalance balance = pump::last_period_balance(samples, settings.operating_point.period_s());
   const double swept = swept_volume(section, settings);
   double max_contact_force = 0.0, max_contact_area = 0.0;
@@ -127,11 +140,9 @@ json pump_summary(std::span<const pump::PumpSample> samples, std::span<const pum
     max_contact_area = std::max(max_contact_area, s.contact_area_m2);
     steps_in_contact += s.contact_area_m2 > 0.0;
   }
-  std::vector<double> per_period = pump::mean_outlet_flow_per_period(samples, settings.operating_point.period_s());
-  for (double& q : per_period) q *= to_l_min;
-  const pump::LaterPeriods later = pump::later_periods(per_period);
+  const pump::LaterPeriods& later = flows.later;
   return {{"flow_rate_l_min", to_l_min * balance.mean_outlet_flow_m3_s},
-          {"flow_rate_per_period_l_min", per_period},
+          {"flow_rate_per_period_l_min", flows.per_period_l_min},
           {"flow_rate_later_periods_mean_l_min", later.mean},
           {"flow_rate_later_periods_standard_error_l_min", optional_number(later.standard_error)},
           {"flow_rate_later_periods",
@@ -381,7 +392,8 @@ int run_pump(const config::Case& input, const std::filesystem::path& output_dire
     summary["linear_solves_per_step"] = {{"mean", double(progress.solves.total) / steps_done},
                                          {"max", progress.solves.most_in_a_step}};
   const bool full_period = samples.back().time_s >= settings.operating_point.period_s() * (1.0 - 1e-9);
-  if (full_period) summary.update(pump_summary(samples, progress.blood_damage, section, settings));
+  const std::optional<PeriodFlows> flows = full_period ? std::optional(period_flows(samples, settings)) : std::nullopt;
+  if (flows) summary.update(pump_summary(samples, *flows, progress.blood_damage, section, settings));
   summary["modelled"] = {{"magnet_ring", settings.scene.magnet_ring}, {"contact", settings.scene.contact},
                          {"convection", settings.scene.convection}};
   if (fields)
@@ -401,8 +413,8 @@ int run_pump(const config::Case& input, const std::filesystem::path& output_dire
                                        "`wmbp run --resume {}` goes on from its checkpoint.",
                                        progress.step, steps, 1e3 * pump.time(), output_directory.string()));
   if (!full_period) report.notes.push_back("Less than one period was simulated: no period metrics.");
-  if (full_period)
-    if (const auto unsettled = unsettled_flow_note(summary))
+  if (flows)
+    if (const auto unsettled = unsettled_flow_note(*flows))
       report.notes.push_back(*unsettled);
   if (fields) report.links.push_back(PumpFieldOutput::collection_name.string());
   if (timeseries && !envelope.empty()) {
