@@ -94,12 +94,20 @@ struct DirectSolver::Implementation {
   Implementation() {
     tune_process_for_factorisations();
     // No row scaling. The systems are symmetric or nearly so in pattern and values, and UMFPACK
-    // then takes diagonal pivots (its symmetric strategy) while |a_jj| >= 1e-3 max_i |a_ij|.
+    // then takes diagonal pivots (its symmetric strategy) while |a_jj| is not too small (below).
     // Dividing each row by its sum breaks that symmetry where row scales differ by 1e15
     // (pressure 1e-5, structure 1e10 in the FSI system): off-diagonal pivots were forced, with
     // 1.2x the fill and 1.6x the flops (2D FSI, 10k unknowns), for the same residual after
     // UMFPACK's iterative refinement.
     lu.umfpackControl()(UMFPACK_SCALE) = UMFPACK_SCALE_NONE;
+    // Diagonal pivots down to |a_jj| >= 1e-4 max_i |a_ij| (UMFPACK's default 1e-3). On the flat
+    // pump's monolithic systems (25k unknowns) the default rejected 2676 diagonal pivots (a
+    // pressure row's diagonal, its stabilisation, is small against the divergence entries of its
+    // column), and the off-diagonal pivots left AMD's ordering behind: 2.7e9 flops, 4.4 times its
+    // estimate, and twice its fill. At 1e-4, 155 remain and 6.3e8 flops (1e-8: none, 5.9e8); the
+    // solve takes 35 % less time and the flow rate after a period changes by 1e-11 relative (the
+    // first solve of a step refines iteratively, the Newton corrections refine the iterate).
+    lu.umfpackControl()(UMFPACK_SYM_PIVOT_TOLERANCE) = 1e-4;
     // CHOLMOD's choice of fill-reducing ordering: AMD, and METIS's nested dissection where AMD's
     // fill is large, whichever fills less. On the flat pump's monolithic systems (25k unknowns) it
     // cut the solve time by 16 % against AMD alone, with the analysis done anew at every new cut.
