@@ -15,7 +15,9 @@
 ///      active cells of an interior facet are joined vertex by vertex wherever their fluid parts
 ///      share that facet with positive measure (fluid-fluid: always; cut-fluid and two unrefined
 ///      cut cells, which clip the same interpolant on the facet: CellCut::touched_facets; a refined
-///      cut cell and a cut neighbour: fluid_parts_overlap). Each class of slots is one dof.
+///      cut cell and a cut neighbour: fluid_parts_overlap). Each class of slots is one dof. A
+///      component of a cut cell that joins no neighbour (a pocket that the bodies close within
+///      the cell, whose pressure nothing would fix) goes to the body first.
 /// Storage beyond a few numbers per cell is kept for cut cells only.
 ///
 /// Why no DG gluing across faces of different multiplicity (thesis Eq. 3.37) is needed. The

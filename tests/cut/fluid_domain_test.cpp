@@ -24,6 +24,19 @@ namespace {
 
 using test::wall;
 
+/// |Ω_h| from the quadrature of the cut cells and the measures of the whole ones.
+template <int dim>
+double fluid_measure(const FluidDomain<dim>& domain, const FluidQuadrature<dim>& quadrature) {
+  double measure = 0.0;
+  for (ActiveIndex a = 0; a < domain.n_active(); ++a) {
+    if (const fem::Quadrature<dim>* rule = quadrature.cut_cell_rule(a))
+      for (const double w : rule->weights) measure += w;
+    else
+      measure += domain.mesh().cell_measure(domain.active_cell(a).cell);
+  }
+  return measure;
+}
+
 template <int dim>
 void expect_fitted_p1_space() {
   const auto mesh = mesh::unit_box_mesh<dim>(3);
@@ -101,13 +114,7 @@ TEST(CutMeshDisc, QuadratureMeasuresConvergeAtSecondOrder) {
     domain.update(levelset::Ball<2>(centre, radius));
     FluidQuadrature<2> quadrature(2);
     quadrature.rebuild(domain);
-    double area = 0.0;
-    for (ActiveIndex a = 0; a < domain.n_active(); ++a) {
-      if (const fem::Quadrature<2>* rule = quadrature.cut_cell_rule(a))
-        for (const double w : rule->weights) area += w;
-      else
-        area += mesh.cell_measure(domain.active_cell(a).cell);
-    }
+    const double area = fluid_measure(domain, quadrature);
     double length = 0.0;
     for (const InterfacePoints<2>& piece : quadrature.interface())
       for (int q = 0; q < piece.rule.size(); ++q) {
@@ -194,13 +201,7 @@ void expect_closed_domain(const levelset::LevelSet<dim>& bodies, int n) {
   domain.update(bodies);
   FluidQuadrature<dim> quadrature(1);
   quadrature.rebuild(domain);
-  double volume = 0.0;
-  for (ActiveIndex a = 0; a < domain.n_active(); ++a) {
-    if (const fem::Quadrature<dim>* rule = quadrature.cut_cell_rule(a))
-      for (const double w : rule->weights) volume += w;
-    else
-      volume += mesh.cell_measure(domain.active_cell(a).cell);
-  }
+  const double volume = fluid_measure(domain, quadrature);
   double flux = 0.0;
   for (const InterfacePoints<dim>& piece : quadrature.interface())
     for (int q = 0; q < piece.rule.size(); ++q) flux -= piece.rule.weights[q] * piece.rule.points[q].dot(piece.normals[q]);
@@ -251,14 +252,7 @@ TEST(CutMeshPocket, AFluidPocketInsideOneCellGoesToTheBody) {
   EXPECT_EQ(std::ranges::count(on_a_facet, false), 0);
   FluidQuadrature<2> quadrature(1);
   quadrature.rebuild(domain);
-  double area = 0.0;
-  for (ActiveIndex a = 0; a < domain.n_active(); ++a) {
-    if (const fem::Quadrature<2>* rule = quadrature.cut_cell_rule(a))
-      for (const double w : rule->weights) area += w;
-    else
-      area += mesh.cell_measure(domain.active_cell(a).cell);
-  }
-  EXPECT_NEAR(area, strip, 1e-12);
+  EXPECT_NEAR(fluid_measure(domain, quadrature), strip, 1e-12);
   expect_closed_domain(bodies, 10);
 }
 
