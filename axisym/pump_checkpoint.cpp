@@ -7,7 +7,6 @@
 
 #include <fstream>
 #include <iterator>
-#include <sstream>
 
 namespace wmbp::axisym {
 namespace {
@@ -122,13 +121,6 @@ fsi::FsiCheckpoint level_of(const json& j) {
           .surface_displacement = vector_of(j.at("surface_displacement"))};
 }
 
-/// The text of case.used.yaml, which identifies the case of a checkpoint.
-std::string used_case_text(const config::Case& input) {
-  std::ostringstream text;
-  input.write_used(text);
-  return text.str();
-}
-
 std::string file_text(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
@@ -150,7 +142,10 @@ void write_checkpoint(const std::filesystem::path& directory, const config::Case
   for (const auto& r : progress.envelope_records) envelope.push_back(r);
   const json checkpoint{{"format_version", checkpoint_format_version},
                         {"case", input.name()},
-                        {"case_used", used_case_text(input)},
+                        // The folder's case.used.yaml identifies the case. Its own text, not the case
+                        // written anew: a resumed run reads its case from that file, which names
+                        // every key's origin "case file", and its checkpoints must resume again.
+                        {"case_used", file_text(directory / "case.used.yaml")},
                         {"step", progress.step},
                         {"samples", std::move(samples)},
                         {"blood_damage", std::move(blood_damage)},

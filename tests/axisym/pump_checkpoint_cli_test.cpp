@@ -2,8 +2,9 @@
 // mesh, one period of 16 steps at a stroke that keeps the membrane clear of the flanges:
 //   - a run with --checkpoint-every 5 that completes is the reference; a run stopped after step 10
 //     through the interruption path (the test hook WMBP_STOP_AFTER_STEPS raises SIGINT there)
-//     exits 130 with status "interrupted", a time series up to step 10 and a checkpoint; resumed,
-//     it ends with the reference's summary (every number but wall_s and step_times_s) to 1e-10
+//     exits 130 with status "interrupted", a time series up to step 10 and a checkpoint; resumed
+//     with checkpoints and stopped again after step 13, then resumed from there, it ends with the
+//     reference's summary (every number but wall_s and step_times_s) to 1e-10
 //     and the reference's fields.pvd (levels 0, 3, ..., 15: those up to step 10 kept, the others
 //     written by the resumed run), character for character;
 //   - resuming the reference from its last periodic checkpoint (step 15) gives its summary and its
@@ -87,8 +88,13 @@ TEST(PumpCheckpoints, AResumedRunEndsWithTheSummaryOfAnUninterruptedOne) {
   EXPECT_TRUE(fs::exists(stopped / "checkpoint.cbor"));
   EXPECT_NE(interrupted.out.find("wmbp run --resume " + stopped.string()), std::string::npos) << interrupted.out;
 
+  // Resumed with checkpoints and stopped again after step 13: its checkpoint (step 13) resumes too.
+  const Result resumed_and_stopped =
+      wmbp_stopped_after(13, "run --resume " + stopped.string() + " --checkpoint-every 5", folder);
+  ASSERT_EQ(resumed_and_stopped.exit_code, 130) << resumed_and_stopped.err << resumed_and_stopped.out;
   const Result resumed = wmbp("run --resume " + stopped.string(), folder);
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err << resumed.out;
+  EXPECT_NE(resumed.out.find("resumed at step 13"), std::string::npos) << resumed.out;
   const json actual = json::parse(slurp(stopped / "summary.json"));
   EXPECT_EQ(actual["status"], "ok");
   expect_same_results(expected, actual);
