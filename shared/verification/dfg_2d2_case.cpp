@@ -55,8 +55,19 @@ Vector<2> spin_velocity(const Point<2>& x, double time_s) {
   return {-omega * (x[1] - centre[1]), omega * (x[0] - centre[0])};
 }
 
+/// The core's penalties with the pressure CIP weight at the low end of the thesis's range,
+/// γ_p = 0.01 instead of 0.05 (thesis 0.01-0.1, flow_parameters.hpp). The lift amplitude is the
+/// quantity of the benchmark that this weakly consistent term moves most: at h = D/24, Δt = 0.005 s,
+/// c_L max 0.9583 with 0.05 and 0.9744 with 0.01 (FeatFlow 0.98658), while c_D max (3.2230, 3.2278)
+/// and St (0.3008, 0.3015) stay within 0.2 %; at D/16 the lift moves by 4.5 % (0.9225, 0.9639).
+physics::FlowPenalties dfg_penalties() {
+  physics::FlowPenalties penalties;
+  penalties.pressure_jump = 0.01;
+  return penalties;
+}
+
 physics::UnsteadyFlowProblem<2> dfg_problem() {
-  physics::UnsteadyFlowProblem<2> problem{.parameters = {.fluid = fluid}};
+  physics::UnsteadyFlowProblem<2> problem{.parameters = {.fluid = fluid, .penalties = dfg_penalties()}};
   problem.boundary_conditions = [](double time_s) {
     physics::FlowBoundaryConditions<2> conditions;
     conditions.velocity = {{"inlet", inflow_profile}, physics::no_slip<2>("walls")};
@@ -115,7 +126,7 @@ verify::Report dfg_2d2(Effort effort) {
                         "mesh that does not fit it: St, c_D max, c_L max against the bounds of benchmarks.yaml",
                         {},
                         {}};
-  const physics::FlowPenalties penalties;
+  const physics::FlowPenalties penalties = dfg_penalties();
   report.notes.push_back(fmt::format("P1-P1, BDF2, semi-implicit convection; gamma_v = {}, gamma_div = {}, "
                                      "gamma_p = {}, gamma_g = {}, gamma_Sigma = {}; h = D / n at the cylinder",
                                      penalties.velocity_jump, penalties.divergence_jump, penalties.pressure_jump,
@@ -141,9 +152,9 @@ verify::Report dfg_2d2(Effort effort) {
                                  "benchmarks.yaml dfg_2d2.c_D_max [3.22, 3.24] (FeatFlow 3.22739)"});
     // The 1996 interval [0.99, 1.01] excludes FeatFlow's converged value; at h = D/24 the lift's
     // amplitude is still converging in h (dfg_2d2_case.hpp).
-    report.quantities.push_back({"c_L max" + at, checked.lift_max, Dfg2d2Reference::lift_max_featflow, 0.03,
+    report.quantities.push_back({"c_L max" + at, checked.lift_max, Dfg2d2Reference::lift_max_featflow, 0.02,
                                  verify::Criterion::relative, "",
-                                 "benchmarks.yaml dfg_2d2.c_L_max FeatFlow 0.98658, 3 % (1996 bounds [0.99, 1.01])"});
+                                 "benchmarks.yaml dfg_2d2.c_L_max FeatFlow 0.98658, 2 % (1996 bounds [0.99, 1.01])"});
   } else {
     // quick: the coarsest mesh over the first periods, where only the street itself is checked
     report.quantities.push_back({"St" + at, checked.strouhal, Dfg2d2Reference::strouhal, 0.15,

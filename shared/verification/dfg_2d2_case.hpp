@@ -7,7 +7,8 @@
 /// the disc of diameter D = 0.1 centred at (0.2, 0.2).
 ///   rho = 1, mu = 1e-3; inflow u = 4 Um y (H - y) / H^2, Um = 1.5 (Umean = 1, Re = Umean D / nu = 100);
 ///   no-slip walls; do-nothing outlet with directional backflow stabilisation; Nitsche no-slip on
-///   the cylinder (thesis Eq. 3.36); CIP (Eq. 3.32), ghost penalty (Eq. 3.33); BDF2 with
+///   the cylinder (thesis Eq. 3.36); CIP (Eq. 3.32) with the pressure weight γ_p = 0.01, the low
+///   end of the thesis's range (the core's 0.05 damps the lift; below), ghost penalty (Eq. 3.33); BDF2 with
 ///   semi-implicit convection (unsteady_flow_solver.hpp), from u(0) = the inflow profile.
 /// The flow is symmetric up to the channel's slight asymmetry (0.2 vs 0.21) and would take many
 /// seconds to start shedding on its own. During the first second the cylinder therefore spins with
@@ -67,15 +68,18 @@ Dfg2d2Result solve_dfg_2d2(const Dfg2d2Settings& settings);
 std::string dfg_2d2_row(const Dfg2d2Result& result);
 
 /// dfg-2d2: full, h = D/24 at the cylinder (16834 cells) at Δt = 0.005 s up to t = 8 s: St and
-/// c_D max checked against the 1996 bounds, c_L max within 3 % of FeatFlow's value (the 1996
+/// c_D max checked against the 1996 bounds, c_L max within 2 % of FeatFlow's value (the 1996
 /// interval [0.99, 1.01] does not contain FeatFlow's converged 0.98658), and successive c_L maxima
 /// within 1e-3 of the amplitude (a periodic state); quick, h = D/8 (1932 cells) at Δt = 0.02 s up
 /// to t = 4 s: the street has started (c_L max within 50 % of 1) at a Strouhal number within 15 %
-/// of 0.3. Wall times on the 2-core machine: full about 8 min alone (12.7 min with two other runs),
-/// quick 8 s.
-/// The errors on the way there (the force functional is not one of them, the Nitsche flux being the
-/// reaction of the step to round-off, flow_functionals.hpp; Courant number U_max Δt / h at the
-/// cylinder):
+/// of 0.3. Wall times on the 2-core machine: full 7.8 min (with one other run), quick 13 s.
+/// With γ_p = 0.01 (Δt = 0.005 s; percentages against FeatFlow's values):
+///   h = D/16 (C 1.2): St 0.2978, c_D max 3.3023 (+2.3 %), c_L max 0.9639 (-2.3 %);
+///   h = D/24 (C 1.8): St 0.3015, c_D max 3.2278 (+0.01 %), c_L max 0.9744 (-1.2 %)  (the check);
+///   h = D/16, Δt = 0.0025 s: St 0.2970, c_D max 3.2947, c_L max 0.9480 (the lift falls with Δt, as below).
+/// The errors on the way there, with the core's γ_p = 0.05 (the force functional is not one of
+/// them, the Nitsche flux being the reaction of the step to round-off, flow_functionals.hpp;
+/// Courant number U_max Δt / h at the cylinder):
 ///   h = D/16, Δt = 0.01 s  (C 2.4): St 0.2981, c_D max 3.3238 (+3.0 %), c_L max 0.9901 (+0.4 %);
 ///   h = D/16, Δt = 0.005 s (C 1.2): St 0.2958, c_D max 3.2936 (+2.1 %), c_L max 0.9225 (-6.5 %);
 ///   h = D/24, Δt = 0.01 s  (C 3.6): St 0.3036, c_D max 3.2542 (+0.8 %), c_L max 1.0199 (+3.4 %)
