@@ -105,8 +105,9 @@ struct DirectSolver::Implementation {
     // pressure row's diagonal, its stabilisation, is small against the divergence entries of its
     // column), and the off-diagonal pivots left AMD's ordering behind: 2.7e9 flops, 4.4 times its
     // estimate, and twice its fill. At 1e-4, 155 remain and 6.3e8 flops (1e-8: none, 5.9e8); the
-    // solve takes 35 % less time and the flow rate after a period changes by 1e-11 relative (the
-    // first solve of a step refines iteratively, the Newton corrections refine the iterate).
+    // solve of 3 pump periods takes 42.0 s instead of 58.0 and the flow rate changes by 1e-13
+    // relative (the first solve of a step refines iteratively, the Newton corrections refine the
+    // iterate).
     lu.umfpackControl()(UMFPACK_SYM_PIVOT_TOLERANCE) = 1e-4;
     // CHOLMOD's choice of fill-reducing ordering: AMD, and METIS's nested dissection where AMD's
     // fill is large, whichever fills less. On the flat pump's monolithic systems (25k unknowns) it
