@@ -155,6 +155,7 @@ void write_checkpoint(const std::filesystem::path& directory, const config::Case
                         {"most_linear_solves_in_a_step", progress.solves.most_in_a_step},
                         {"unknowns", progress.unknowns},
                         {"wall_s", progress.wall_s},
+                        {"checkpoint_every_steps", progress.checkpoint_every_steps},
                         {"solver", level_json(level)}};
   const std::vector<std::uint8_t> bytes = json::to_cbor(checkpoint);
   const std::filesystem::path file = directory / checkpoint_file_name, temporary = directory / "checkpoint.cbor.tmp";
@@ -196,6 +197,8 @@ std::pair<RunProgress, fsi::FsiCheckpoint> read_checkpoint(const std::filesystem
                        checkpoint.at("most_linear_solves_in_a_step").get<int>()};
     progress.unknowns = checkpoint.at("unknowns").get<mesh::Index>();
     progress.wall_s = checkpoint.at("wall_s").get<double>();
+    // absent from the checkpoints of earlier builds, which kept no interval
+    progress.checkpoint_every_steps = checkpoint.value("checkpoint_every_steps", 0);
     if (progress.samples.size() != std::size_t(progress.step) + 1 || progress.blood_damage.size() != progress.samples.size())
       throw bad(fmt::format("corrupt checkpoint: {} samples for step {}", progress.samples.size(), progress.step));
     return {std::move(progress), level_of(checkpoint.at("solver"))};

@@ -54,6 +54,7 @@ struct RunProgress {
   LinearSolveCount solves;
   mesh::Index unknowns = 0;
   double wall_s = 0.0;  ///< of the sessions before this one
+  int checkpoint_every_steps = 0;  ///< the run's checkpoint interval, which a resumed run keeps
 };
 
 /// Writes OUTDIR/checkpoint.cbor of `input` atomically.

@@ -300,6 +300,7 @@ int run_pump(const config::Case& input, const std::filesystem::path& output_dire
     progress.samples = {pump.sample()};
     progress.blood_damage = {pump.blood_damage_sample()};
   }
+  progress.checkpoint_every_steps = checkpointing.every_steps.value_or(progress.checkpoint_every_steps);
   std::vector<pump::PumpSample>& samples = progress.samples;
   const pump::MembraneEnvelope& envelope = recorded_envelope.envelope();
   // A resumed run writes the time series again up to its checkpoint, then appends.
@@ -355,7 +356,7 @@ int run_pump(const config::Case& input, const std::filesystem::path& output_dire
         save();
         break;
       }
-      if (checkpointing.every_steps > 0 && n % checkpointing.every_steps == 0) save();
+      if (progress.checkpoint_every_steps > 0 && n % progress.checkpoint_every_steps == 0) save();
       const auto now = Clock::now();
       if (n == steps || now - last_progress > std::chrono::seconds(5)) {
         last_progress = now;

@@ -16,12 +16,14 @@
 #include "config/case.hpp"
 
 #include <filesystem>
+#include <optional>
 
 namespace wmbp::axisym {
 
 struct Checkpointing {
-  /// A checkpoint after every this many steps; 0: only when the run is interrupted.
-  int every_steps = 0;
+  /// A checkpoint after every this many steps; 0: only when the run is interrupted; empty: a
+  /// resumed run keeps the interval of the run it resumes (a new run: 0).
+  std::optional<int> every_steps;
   /// Go on from OUTDIR/checkpoint.cbor; the case must be the one of OUTDIR/case.used.yaml.
   bool resume = false;
 };

@@ -41,6 +41,7 @@ struct Options {
   std::string model;
   std::vector<std::string> variations;
   int checkpoint_every = 0;
+  bool checkpoint_every_given = false;  ///< --resume keeps the interval of the run unless given
   std::string resume;
   int jobs = std::max(1u, std::thread::hardware_concurrency());
 };
@@ -56,7 +57,9 @@ int resume(const Options& options) {
   const config::Case input = config::load_case(app::case_schema(), used);
   if (input.model() != "axisym")
     throw InputError({used.string(), 0}, "--resume", fmt::format("model {} has no checkpoints", input.model()), "axisym");
-  return axisym::run_pump(input, folder, {.every_steps = options.checkpoint_every, .resume = true});
+  const std::optional<int> every_steps =
+      options.checkpoint_every_given ? std::optional(options.checkpoint_every) : std::nullopt;
+  return axisym::run_pump(input, folder, {.every_steps = every_steps, .resume = true});
 }
 
 int run(const Options& options) {
@@ -157,9 +160,9 @@ int main(int argc, char** argv) {
         ->allow_extra_args(false);
   }
   run_command->add_option("-o,--output", options.output, "output folder (default: results/<case name>)");
-  run_command->add_option("--checkpoint-every", options.checkpoint_every,
+  CLI::Option* checkpoint_option = run_command->add_option("--checkpoint-every", options.checkpoint_every,
                           "axisym: save the run's state to OUTDIR/checkpoint.cbor every N steps (default 0: only when "
-                          "interrupted by Ctrl-C/SIGTERM)")
+                          "interrupted by Ctrl-C/SIGTERM; --resume: that of the resumed run)")
       ->check(CLI::Range(0, 1000000));
   run_command->add_option("--resume", options.resume, "go on from the checkpoint of an interrupted run in OUTDIR (axisym)");
 
@@ -190,6 +193,7 @@ int main(int argc, char** argv) {
 
   try {
     cli.parse(argc, argv);
+    options.checkpoint_every_given = checkpoint_option->count() > 0;
   } catch (const CLI::CallForHelp& e) {
     return cli.exit(e);
   } catch (const CLI::ParseError& e) {

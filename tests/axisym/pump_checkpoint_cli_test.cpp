@@ -3,8 +3,8 @@
 //   - a run with --checkpoint-every 5 that completes is the reference; a run stopped after step 10
 //     through the interruption path (the test hook WMBP_STOP_AFTER_STEPS raises SIGINT there)
 //     exits 130 with status "interrupted", a time series up to step 10 and a checkpoint; resumed
-//     with checkpoints and stopped again after step 13, then resumed from there, it ends with the
-//     reference's summary (every number but wall_s and step_times_s) to 1e-10
+//     with checkpoints and stopped again after step 13, then resumed from there (keeping the
+//     interval: its last checkpoint is step 15), it ends with the reference's summary (every number but wall_s and step_times_s) to 1e-10
 //     and the reference's fields.pvd (levels 0, 3, ..., 15: those up to step 10 kept, the others
 //     written by the resumed run), character for character;
 //   - resuming the reference from its last periodic checkpoint (step 15) gives its summary and its
@@ -95,6 +95,10 @@ TEST(PumpCheckpoints, AResumedRunEndsWithTheSummaryOfAnUninterruptedOne) {
   const Result resumed = wmbp("run --resume " + stopped.string(), folder);
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err << resumed.out;
   EXPECT_NE(resumed.out.find("resumed at step 13"), std::string::npos) << resumed.out;
+  // Resumed without --checkpoint-every, the run kept its interval: its last checkpoint is step 15.
+  const Result after_the_end = wmbp("run --resume " + stopped.string(), folder);
+  ASSERT_EQ(after_the_end.exit_code, 0) << after_the_end.err;
+  EXPECT_NE(after_the_end.out.find("resumed at step 15"), std::string::npos) << after_the_end.out;
   const json actual = json::parse(slurp(stopped / "summary.json"));
   EXPECT_EQ(actual["status"], "ok");
   expect_same_results(expected, actual);
