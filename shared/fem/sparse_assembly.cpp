@@ -75,19 +75,12 @@ MatrixAssembler::MatrixAssembler(Eigen::SparseMatrix<double>& matrix) : matrix_(
   if (!matrix.isCompressed()) throw std::logic_error("MatrixAssembler needs a compressed matrix");
 }
 
-void MatrixAssembler::add(std::span<const Index> rows, std::span<const Index> cols,
-                          const Eigen::Ref<const Eigen::MatrixXd>& local) {
-  positions_.clear();
-  append_positions(rows, cols, positions_);
-  add_at(positions_, local);
-}
-
-void MatrixAssembler::append_positions(std::span<const Index> rows, std::span<const Index> cols,
-                                       std::vector<Index>& positions) {
+/// Calls visit(i, j, position) with the position of entry (rows[i], cols[j]) in the value array:
+/// the local rows sorted once, each column of the pattern walked forward once for all of them.
+template <class Visit>
+void MatrixAssembler::for_each_position(std::span<const Index> rows, std::span<const Index> cols, Visit&& visit) {
   const Index* outer = matrix_->outerIndexPtr();
   const Index* inner = matrix_->innerIndexPtr();
-  const std::size_t start = positions.size();
-  positions.resize(start + rows.size() * cols.size());
   row_order_.resize(rows.size());
   std::iota(row_order_.begin(), row_order_.end(), 0);
   std::ranges::sort(row_order_, {}, [&](int i) { return rows[i]; });
@@ -99,9 +92,26 @@ void MatrixAssembler::append_positions(std::span<const Index> rows, std::span<co
       while (entry != column_end && *entry < rows[i]) ++entry;
       if (entry == column_end || *entry != rows[i])
         throw std::logic_error(fmt::format("entry ({}, {}) is not in the sparsity pattern", rows[i], cols[j]));
-      positions[start + j * rows.size() + i] = Index(entry - inner);
+      visit(std::size_t(i), j, Index(entry - inner));
     }
   }
+}
+
+void MatrixAssembler::add(std::span<const Index> rows, std::span<const Index> cols,
+                          const Eigen::Ref<const Eigen::MatrixXd>& local) {
+  double* values = matrix_->valuePtr();
+  for_each_position(rows, cols, [&](std::size_t i, std::size_t j, Index position) {
+    values[position] += local(Eigen::Index(i), Eigen::Index(j));
+  });
+}
+
+void MatrixAssembler::append_positions(std::span<const Index> rows, std::span<const Index> cols,
+                                       std::vector<Index>& positions) {
+  const std::size_t start = positions.size();
+  positions.resize(start + rows.size() * cols.size());
+  for_each_position(rows, cols, [&](std::size_t i, std::size_t j, Index position) {
+    positions[start + j * rows.size() + i] = position;
+  });
 }
 
 void MatrixAssembler::add_at(std::span<const Index> positions, const Eigen::Ref<const Eigen::MatrixXd>& local) {

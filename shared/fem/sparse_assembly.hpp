@@ -59,9 +59,11 @@ class MatrixAssembler {
   void add_at(std::span<const Index> positions, const Eigen::Ref<const Eigen::MatrixXd>& local);
 
  private:
+  template <class Visit>
+  void for_each_position(std::span<const Index> rows, std::span<const Index> cols, Visit&& visit);
+
   Eigen::SparseMatrix<double>* matrix_;
-  std::vector<int> row_order_;    // local row indices by ascending global row (scratch)
-  std::vector<Index> positions_;  // scratch of add
+  std::vector<int> row_order_;  // local row indices by ascending global row (scratch)
 };
 
 /// global(dofs[i]) += local(i).
