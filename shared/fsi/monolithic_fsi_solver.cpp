@@ -204,10 +204,10 @@ physics::DirichletConstraints MonolithicFsiSolver<dim, Coords>::monolithic_const
 
 template <int dim, fem::CoordinateSystem Coords>
 Eigen::VectorXd MonolithicFsiSolver<dim, Coords>::solve(const physics::LinearSystem& system, Index n_flow,
-                                                        double time_s) {
+                                                        double time_s, fem::Refinement refinement) {
   if (settings_.solver == MonolithicSolver::direct) {
     direct_.factorize(system.matrix, time_s);
-    return direct_.solve(system.rhs);
+    return direct_.solve(system.rhs, refinement);
   }
   const GmresSettings& gmres = settings_.gmres;
   Eigen::GMRES<Eigen::SparseMatrix<double>, BlockGaussSeidelPreconditioner> iterative;
@@ -260,13 +260,14 @@ const FsiStepDiagnostics& MonolithicFsiSolver<dim, Coords>::step() {
     fem::apply_dirichlet(system.matrix, system.rhs, constraints.dofs, constraints.values);
     return system;
   };
+  const bool iterates = problem.convection && physics::is_implicit(settings_.convection);
   const auto timed_solve = [&](const physics::LinearSystem& system) {
     ScopedTimer timer(timings.solve);
-    return solve(system, n_flow, form.time);
+    return solve(system, n_flow, form.time, physics::full_solve_refinement(iterates));
   };
   Eigen::VectorXd solution = timed_solve(with_flow(flow_->step_system(problem)));
   int nonlinear_iterations = 1;
-  if (problem.convection && physics::is_implicit(settings_.convection)) {
+  if (iterates) {
     // GMRES keeps no factorisation: with it every iteration is solved in full.
     const bool keep_factorisation = settings_.convection == physics::ConvectionStep::implicit_modified &&
                                     settings_.solver == MonolithicSolver::direct;

@@ -183,8 +183,9 @@ class MonolithicFsiSolver {
   /// The block system of Eq. (3.51): the coupling blocks plus a flow system (before strong conditions).
   static physics::LinearSystem monolithic_system(const physics::LinearSystem& coupling,
                                                  const physics::LinearSystem& flow);
-  /// Solves the constrained monolithic system with the solver of the settings.
-  Eigen::VectorXd solve(const physics::LinearSystem& system, Index n_flow, double time_s);
+  /// Solves the constrained monolithic system with the solver of the settings (`refinement`: of a
+  /// direct solve).
+  Eigen::VectorXd solve(const physics::LinearSystem& system, Index n_flow, double time_s, fem::Refinement refinement);
   /// The flow's strong conditions and the structure's prescribed motion at time_s.
   physics::DirichletConstraints monolithic_constraints(const physics::FlowProblem<dim>& problem, double time_s) const;
 

@@ -265,13 +265,14 @@ const StepDiagnostics& CutUnsteadyFlowSolver<dim, Coords>::step(double time_step
     fem::apply_dirichlet(system.matrix, system.rhs, constraints.dofs, constraints.values);
     return system;
   };
+  const bool iterates = problem.convection && is_implicit(settings_.convection);
   const auto factorise_and_solve = [&](const LinearSystem& system) {
     ScopedTimer timer(timings.solve);
     solver_.factorize(system.matrix, time_s_);
-    return solver_.solve(system.rhs);
+    return solver_.solve(system.rhs, full_solve_refinement(iterates));
   };
   Eigen::VectorXd next = factorise_and_solve(constrained(step_system(problem)));
-  if (problem.convection && is_implicit(settings_.convection))
+  if (iterates)
     diagnostics_.nonlinear_iterations = iterate_implicit_step(
         next, current_velocity_.size(), settings_.nonlinear, settings_.convection == ConvectionStep::implicit_modified,
         diagnostics_.time_s, [&](const Eigen::VectorXd& iterate, bool factorise) {

@@ -108,6 +108,14 @@ using NextIterate = std::function<Eigen::VectorXd(const Eigen::VectorXd& iterate
 int iterate_implicit_step(Eigen::VectorXd& solution, Eigen::Index n_velocity, const NonlinearSolverSettings& settings,
                           bool keep_factorisation, double time_s, const NextIterate& next_iterate);
 
+/// UMFPACK's iterative refinement of the full solves of a step (direct_solver.hpp): none when the
+/// implicit iterations follow, which correct the iterate against the residual of a new
+/// linearisation anyway (the flat pump, 3 periods: solve time 42.1 -> 37.9 s, the flow rate the
+/// same to 5e-9 relative); the steps without iterations keep it.
+inline fem::Refinement full_solve_refinement(bool iterations_follow) {
+  return iterations_follow ? fem::Refinement::none : fem::Refinement::iterative;
+}
+
 /// The next iterate of a modified Newton (or Picard) step: `iterate` plus the correction that the
 /// kept factorisation gives for the residual rhs − A·iterate of `system`, the step's
 /// system linearised around `iterate` with its Dirichlet conditions applied (zero residual on the
