@@ -153,6 +153,7 @@ void write_checkpoint(const std::filesystem::path& directory, const config::Case
                         {"step_times_s", progress.times.to_json()},
                         {"linear_solves", progress.solves.total},
                         {"most_linear_solves_in_a_step", progress.solves.most_in_a_step},
+                        {"picard_fallback_steps", progress.solves.picard_fallback_steps},
                         {"unknowns", progress.unknowns},
                         {"wall_s", progress.wall_s},
                         {"checkpoint_every_steps", progress.checkpoint_every_steps},
@@ -193,8 +194,10 @@ std::pair<RunProgress, fsi::FsiCheckpoint> read_checkpoint(const std::filesystem
     progress.times = {times.at("geometry").get<double>(),      times.at("cutting").get<double>(),
                       times.at("transfer").get<double>(),      times.at("flow_assembly").get<double>(),
                       times.at("coupling").get<double>(),      times.at("solve").get<double>()};
+    // picard_fallback_steps: absent from the checkpoints of earlier builds, which had no fallback
     progress.solves = {checkpoint.at("linear_solves").get<long>(),
-                       checkpoint.at("most_linear_solves_in_a_step").get<int>()};
+                       checkpoint.at("most_linear_solves_in_a_step").get<int>(),
+                       checkpoint.value("picard_fallback_steps", 0)};
     progress.unknowns = checkpoint.at("unknowns").get<mesh::Index>();
     progress.wall_s = checkpoint.at("wall_s").get<double>();
     // absent from the checkpoints of earlier builds, which kept no interval

@@ -34,13 +34,16 @@ struct StepTimes {
   nlohmann::ordered_json to_json() const;
 };
 
-/// The linear systems the steps solved: one each, more with implicit convection (its iterations).
+/// The linear systems the steps solved: one each, more with implicit convection (its iterations),
+/// and the steps whose Newton iterations diverged and were iterated again with Picard's.
 struct LinearSolveCount {
   long total = 0;
   int most_in_a_step = 0;
+  int picard_fallback_steps = 0;
   void add(const fsi::FsiStepDiagnostics& d) {
     total += d.flow.nonlinear_iterations;
     most_in_a_step = std::max(most_in_a_step, d.flow.nonlinear_iterations);
+    if (d.flow.picard_fallback) ++picard_fallback_steps;
   }
 };
 

@@ -391,7 +391,8 @@ int run_pump(const config::Case& input, const std::filesystem::path& output_dire
   summary["step_times_s"] = times.to_json();
   if (const int steps_done = int(samples.size()) - 1; steps_done > 0)
     summary["linear_solves_per_step"] = {{"mean", double(progress.solves.total) / steps_done},
-                                         {"max", progress.solves.most_in_a_step}};
+                                         {"max", progress.solves.most_in_a_step},
+                                         {"picard_fallback_steps", progress.solves.picard_fallback_steps}};
   const bool full_period = samples.back().time_s >= settings.operating_point.period_s() * (1.0 - 1e-9);
   const std::optional<PeriodFlows> flows = full_period ? std::optional(period_flows(samples, settings)) : std::nullopt;
   if (flows) summary.update(pump_summary(samples, *flows, progress.blood_damage, section, settings));
@@ -414,6 +415,10 @@ int run_pump(const config::Case& input, const std::filesystem::path& output_dire
                                        "`wmbp run --resume {}` goes on from its checkpoint.",
                                        progress.step, steps, 1e3 * pump.time(), output_directory.string()));
   if (!full_period) report.notes.push_back("Less than one period was simulated: no period metrics.");
+  if (const int fallbacks = progress.solves.picard_fallback_steps; fallbacks > 0)
+    report.notes.push_back(fmt::format("In {} step(s) Newton's iterations diverged and Picard's converged instead "
+                                       "(linear_solves_per_step in summary.json).",
+                                       fallbacks));
   if (flows)
     if (const auto unsettled = unsettled_flow_note(*flows))
       report.notes.push_back(*unsettled);

@@ -266,15 +266,16 @@ const FsiStepDiagnostics& MonolithicFsiSolver<dim, Coords>::step() {
     return solve(system, n_flow, form.time, physics::full_solve_refinement(iterates));
   };
   Eigen::VectorXd solution = timed_solve(with_flow(flow_->step_system(problem)));
-  int nonlinear_iterations = 1;
+  physics::ImplicitStepIterations iterations;
   if (iterates) {
     // GMRES keeps no factorisation: with it every iteration is solved in full.
     const bool keep_factorisation = settings_.convection == physics::ConvectionStep::implicit_modified &&
                                     settings_.solver == MonolithicSolver::direct;
-    nonlinear_iterations = physics::iterate_implicit_step(
+    iterations = physics::iterate_implicit_step(
         solution, flow_->space().layout().scalar_dofs * dim, settings_.nonlinear, keep_factorisation, form.time,
-        [&](const Eigen::VectorXd& iterate, bool factorise) {
-          const physics::LinearSystem system = with_flow(flow_->step_system(problem, iterate.head(n_flow)));
+        [&](const Eigen::VectorXd& iterate, bool factorise, physics::Linearisation linearisation) {
+          const physics::LinearSystem system =
+              with_flow(flow_->step_system(problem, iterate.head(n_flow), linearisation));
           if (factorise) return timed_solve(system);
           ScopedTimer timer(timings.solve);
           return physics::corrected_iterate(system, iterate, direct_);
@@ -286,7 +287,8 @@ const FsiStepDiagnostics& MonolithicFsiSolver<dim, Coords>::step() {
   std::visit([&](auto& scheme) { scheme.complete_step(solution.tail(n_structure)); }, *scheme_);
   interface_velocity_ = structure_state().velocity;
   diagnostics_.flow = flow_->end_step(solution.head(n_flow));
-  diagnostics_.flow.nonlinear_iterations = nonlinear_iterations;
+  diagnostics_.flow.nonlinear_iterations = iterations.solves;
+  diagnostics_.flow.picard_fallback = iterations.picard_fallback;
   diagnostics_.n_structure_dofs = n_structure;
   diagnostics_.n_unknowns = n_flow + n_structure;
   return diagnostics_;

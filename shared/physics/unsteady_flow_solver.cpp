@@ -32,27 +32,83 @@ double consistent_flow_rate(const Space& space, const Eigen::VectorXd& solution,
 
 }  // namespace
 
-int iterate_implicit_step(Eigen::VectorXd& solution, Eigen::Index n_velocity, const NonlinearSolverSettings& settings,
-                          bool keep_factorisation, double time_s, const NextIterate& next_iterate) {
+namespace {
+
+/// What the iterations with one linearisation did.
+struct IterationRun {
+  bool converged = false;
+  int solves = 0;
+  double last_update = 0.0;  ///< relative
+};
+
+/// The iterations of an implicit step with one linearisation from `solution` (which holds the
+/// last iterate afterwards), at most settings.max_iterations − 1 solves. With `stop_on_divergence`
+/// they give up as soon as a new linearisation does not shrink the update or an iterate is not
+/// finite.
+IterationRun iterate_with(Eigen::VectorXd& solution, Eigen::Index n_velocity, const NonlinearSolverSettings& settings,
+                          Linearisation linearisation, bool keep_factorisation, bool stop_on_divergence,
+                          const NextIterate& next_iterate) {
   // A kept factorisation serves while it shrinks the update at least this much per iteration. The
   // first one (u*'s linearisation) does so on most steps of the pump; where the flow turns within
   // the step it stalls and the iterations diverge, and a new linearisation is needed (measured on
   // the flat pump, 84 steps per period, tolerance 1e-6: 1.2 factorisations and 6 iterations per
   // step at 0.3).
   constexpr double kContraction = 0.3;
-  double update = 0.0, previous_update = std::numeric_limits<double>::infinity();
+  IterationRun run;
+  double previous_update = std::numeric_limits<double>::infinity();
+  double previous_change = std::numeric_limits<double>::infinity();
   bool factorise = !keep_factorisation;
-  for (int solves = 2; solves <= settings.max_iterations; ++solves) {
-    Eigen::VectorXd iterate = next_iterate(solution, factorise);
-    update = (iterate.head(n_velocity) - solution.head(n_velocity)).norm() / iterate.head(n_velocity).norm();
+  while (run.solves + 1 < settings.max_iterations) {
+    Eigen::VectorXd iterate = next_iterate(solution, factorise, linearisation);
+    ++run.solves;
+    const double change = (iterate.head(n_velocity) - solution.head(n_velocity)).norm();
+    run.last_update = change / iterate.head(n_velocity).norm();
+    if (stop_on_divergence && !std::isfinite(run.last_update)) return run;
     solution = std::move(iterate);
-    if (update <= settings.tolerance) return solves;
-    factorise = !keep_factorisation || !(update <= kContraction * previous_update);
-    previous_update = update;
+    if (run.last_update <= settings.tolerance) {
+      run.converged = true;
+      return run;
+    }
+    // Diverging: the change itself (not the relative update, which tends to 1 as the iterates
+    // grow without bound) does not shrink even with a new linearisation.
+    if (stop_on_divergence && factorise && !(change < previous_change)) return run;
+    factorise = !keep_factorisation || !(run.last_update <= kContraction * previous_update);
+    previous_update = run.last_update;
+    previous_change = change;
   }
-  throw NumericalFailure(time_s, fmt::format("unsteady flow: the implicit step did not converge in {} iterations "
-                                             "(last relative update {:.3e})",
-                                             settings.max_iterations, update));
+  return run;
+}
+
+}  // namespace
+
+ImplicitStepIterations iterate_implicit_step(Eigen::VectorXd& solution, Eigen::Index n_velocity,
+                                             const NonlinearSolverSettings& settings, bool keep_factorisation,
+                                             double time_s, const NextIterate& next_iterate) {
+  if (settings.linearisation == Linearisation::picard) {
+    const IterationRun picard =
+        iterate_with(solution, n_velocity, settings, Linearisation::picard, keep_factorisation, false, next_iterate);
+    if (picard.converged) return {.solves = 1 + picard.solves};
+    throw NumericalFailure(time_s, fmt::format("unsteady flow: the implicit step did not converge in {} iterations "
+                                               "(last relative update {:.3e})",
+                                               settings.max_iterations, picard.last_update));
+  }
+  const Eigen::VectorXd first_solution = solution;
+  IterationRun newton;
+  try {
+    newton = iterate_with(solution, n_velocity, settings, Linearisation::newton, keep_factorisation, true, next_iterate);
+    if (newton.converged) return {.solves = 1 + newton.solves};
+  } catch (const NumericalFailure&) {
+    // a singular or non-finite solve of a diverging iterate: Picard's iterations start afresh
+    newton.last_update = std::numeric_limits<double>::infinity();
+  }
+  solution = first_solution;
+  const IterationRun picard =
+      iterate_with(solution, n_velocity, settings, Linearisation::picard, false, false, next_iterate);
+  if (picard.converged) return {.solves = 1 + newton.solves + picard.solves, .picard_fallback = true};
+  throw NumericalFailure(time_s, fmt::format("unsteady flow: the implicit step did not converge: Newton's iterations "
+                                             "diverged (relative update {:.3e}), then Picard's did not converge in {} "
+                                             "iterations (last relative update {:.3e})",
+                                             newton.last_update, settings.max_iterations, picard.last_update));
 }
 
 Eigen::VectorXd corrected_iterate(const LinearSystem& system, const Eigen::VectorXd& iterate,
@@ -240,9 +296,10 @@ LinearSystem CutUnsteadyFlowSolver<dim, Coords>::step_system(const FlowProblem<d
 
 template <int dim, fem::CoordinateSystem Coords>
 LinearSystem CutUnsteadyFlowSolver<dim, Coords>::step_system(const FlowProblem<dim>& problem,
-                                                             const Eigen::VectorXd& iterate) const {
+                                                             const Eigen::VectorXd& iterate,
+                                                             Linearisation linearisation) const {
   ScopedTimer timer(diagnostics_.timings.assembly);
-  return with_convection(linear_step_part_, problem, iterate, settings_.nonlinear.linearisation);
+  return with_convection(linear_step_part_, problem, iterate, linearisation);
 }
 
 template <int dim, fem::CoordinateSystem Coords>
@@ -272,15 +329,18 @@ const StepDiagnostics& CutUnsteadyFlowSolver<dim, Coords>::step(double time_step
     return solver_.solve(system.rhs, full_solve_refinement(iterates));
   };
   Eigen::VectorXd next = factorise_and_solve(constrained(step_system(problem)));
-  if (iterates)
-    diagnostics_.nonlinear_iterations = iterate_implicit_step(
+  if (iterates) {
+    const ImplicitStepIterations iterations = iterate_implicit_step(
         next, current_velocity_.size(), settings_.nonlinear, settings_.convection == ConvectionStep::implicit_modified,
-        diagnostics_.time_s, [&](const Eigen::VectorXd& iterate, bool factorise) {
-          const LinearSystem system = constrained(step_system(problem, iterate));
+        diagnostics_.time_s, [&](const Eigen::VectorXd& iterate, bool factorise, Linearisation linearisation) {
+          const LinearSystem system = constrained(step_system(problem, iterate, linearisation));
           if (factorise) return factorise_and_solve(system);
           ScopedTimer timer(timings.solve);
           return corrected_iterate(system, iterate, solver_);
         });
+    diagnostics_.nonlinear_iterations = iterations.solves;
+    diagnostics_.picard_fallback = iterations.picard_fallback;
+  }
   return end_step(std::move(next));
 }
 

@@ -94,19 +94,34 @@ struct TimeSteppingSettings {
   NonlinearSolverSettings nonlinear = {};
 };
 
-/// The next iterate of an implicit step from the last one: by a new factorisation of the step's
-/// system linearised there (`factorise`), or by corrected_iterate with the last factorisation.
-using NextIterate = std::function<Eigen::VectorXd(const Eigen::VectorXd& iterate, bool factorise)>;
+/// The next iterate of an implicit step from the last one, the step's system linearised there as
+/// `linearisation` says: by a new factorisation (`factorise`), or by corrected_iterate with the
+/// last factorisation.
+using NextIterate =
+    std::function<Eigen::VectorXd(const Eigen::VectorXd& iterate, bool factorise, Linearisation linearisation)>;
+
+/// How the iterations of an implicit step went.
+struct ImplicitStepIterations {
+  int solves = 1;  ///< linear solves including the first
+  /// Whether Newton's iterations diverged and the step was iterated again from its first solution
+  /// with Picard's linearisation.
+  bool picard_fallback = false;
+};
 
 /// The Picard or Newton iterations of an implicit step: `solution` holds the first solution (of the
 /// system around the extrapolated velocity) and is replaced by `next_iterate(solution, ...)` until
 /// ||u^{k+1} − u^k|| <= tolerance ||u^{k+1}|| on its first n_velocity entries. With
 /// keep_factorisation (ConvectionStep::implicit_modified) an iteration factorises only if the last
-/// factorisation stopped converging fast, else every one does. Returns the number of solves
-/// including the first; NumericalFailure at time_s if the iterations do not converge within
-/// settings.max_iterations solves.
-int iterate_implicit_step(Eigen::VectorXd& solution, Eigen::Index n_velocity, const NonlinearSolverSettings& settings,
-                          bool keep_factorisation, double time_s, const NextIterate& next_iterate);
+/// factorisation stopped converging fast, else every one does. Newton's iterations converge fast
+/// near u^{n+1} but can diverge from a poor guess (the flow turning within the step, on fine
+/// meshes); if they do (a new linearisation does not shrink the update, a non-finite iterate, or
+/// no convergence within settings.max_iterations solves), the step starts again from its first
+/// solution with Picard's linearisation, a new factorisation every iteration: linear convergence,
+/// but a contraction while the time step bounds the convective change. NumericalFailure at time_s
+/// if that does not converge within settings.max_iterations solves either.
+ImplicitStepIterations iterate_implicit_step(Eigen::VectorXd& solution, Eigen::Index n_velocity,
+                                             const NonlinearSolverSettings& settings, bool keep_factorisation,
+                                             double time_s, const NextIterate& next_iterate);
 
 /// UMFPACK's iterative refinement of the full solves of a step (direct_solver.hpp): none when the
 /// implicit iterations follow, which correct the iterate against the residual of a new
@@ -186,6 +201,7 @@ struct StepDiagnostics {
   Index n_dofs = 0;                      ///< flow dofs of the new domain
   cut::TransferStatistics transfer;      ///< zero counts if the domain was not re-cut
   int nonlinear_iterations = 1;
+  bool picard_fallback = false;  ///< iterate_implicit_step's
   /// Σ over all boundaries of the consistent outward flux (see above) [m^3/s]: the mass-balance
   /// residual of the step, zero to solver precision.
   double net_outflow = 0.0;
@@ -234,10 +250,12 @@ class CutUnsteadyFlowSolver {
   /// depend on the convection velocity for its iterations.
   LinearSystem step_system(const FlowProblem<dim>& problem);
   /// The flow system of the step begun, linearised around an iterate of u^{n+1} (flow layout) as
-  /// settings().nonlinear says (Picard or Newton): the iterations of an implicit step, after
-  /// step_system(problem) of the same step. Only the convection and backflow terms are assembled
-  /// again (the rest, about two thirds of the assembly, is the kept part).
-  LinearSystem step_system(const FlowProblem<dim>& problem, const Eigen::VectorXd& iterate) const;
+  /// `linearisation` says (settings().nonlinear's, or Picard's after a diverging Newton
+  /// iteration): the iterations of an implicit step, after step_system(problem) of the same step.
+  /// Only the convection and backflow terms are assembled again (the rest, about two thirds of the
+  /// assembly, is the kept part).
+  LinearSystem step_system(const FlowProblem<dim>& problem, const Eigen::VectorXd& iterate,
+                           Linearisation linearisation) const;
   /// Accepts the flow vector of the new time level on space()'s layout.
   const StepDiagnostics& end_step(Eigen::VectorXd solution);
 
@@ -306,7 +324,7 @@ class CutUnsteadyFlowSolver {
   Eigen::VectorXd current_velocity_;
   LinearSystem linear_step_part_;
   double volume_before_step_ = 0.0;
-  /// mutable: the const step_system(problem, iterate) adds its assembly time.
+  /// mutable: the const step_system(problem, iterate, linearisation) adds its assembly time.
   mutable StepDiagnostics diagnostics_;
 };
 
