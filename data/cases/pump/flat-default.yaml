@@ -1,7 +1,7 @@
 # The flat design (illustrative, ../../designs/flat.yaml, its membrane thickness calibrated on the
 # in-vitro H-Q points) in the 2D axisymmetric model, at the in-vitro operating point (the defaults:
 # 120 Hz, 1.06 mm, H = 50 mmHg, P_out = 120 mmHg), with the numerics under which its flow rate
-# converges in the time step: about 5.5 min per operating point. The settled flow is not periodic
+# converges in the time step: about 3.4 min per operating point. The settled flow is not periodic
 # (about ±20 % from period to period): use the later periods' mean and its standard error in
 # summary.json (about ±10 % over 10 periods; axisym/README.md, "Convergence").
 # flat-screening.yaml is the same pump with the thesis's numerics, 4 times faster and carrying
