@@ -43,8 +43,8 @@ struct IterationRun {
 
 /// The iterations of an implicit step with one linearisation from `solution` (which holds the
 /// last iterate afterwards), at most settings.max_iterations − 1 solves. With `stop_on_divergence`
-/// they give up as soon as a new linearisation does not shrink the update or an iterate is not
-/// finite.
+/// they give up as soon as a new linearisation does not shrink the update, an iterate is not
+/// finite or a solve fails (NumericalFailure: a singular or non-finite solve of a diverging iterate).
 IterationRun iterate_with(Eigen::VectorXd& solution, Eigen::Index n_velocity, const NonlinearSolverSettings& settings,
                           Linearisation linearisation, bool keep_factorisation, bool stop_on_divergence,
                           const NextIterate& next_iterate) {
@@ -59,8 +59,15 @@ IterationRun iterate_with(Eigen::VectorXd& solution, Eigen::Index n_velocity, co
   double previous_change = std::numeric_limits<double>::infinity();
   bool factorise = !keep_factorisation;
   while (run.solves + 1 < settings.max_iterations) {
-    Eigen::VectorXd iterate = next_iterate(solution, factorise, linearisation);
-    ++run.solves;
+    Eigen::VectorXd iterate;
+    try {
+      ++run.solves;
+      iterate = next_iterate(solution, factorise, linearisation);
+    } catch (const NumericalFailure&) {
+      if (!stop_on_divergence) throw;
+      run.last_update = std::numeric_limits<double>::infinity();
+      return run;
+    }
     const double change = (iterate.head(n_velocity) - solution.head(n_velocity)).norm();
     run.last_update = change / iterate.head(n_velocity).norm();
     if (stop_on_divergence && !std::isfinite(run.last_update)) return run;
@@ -93,14 +100,9 @@ ImplicitStepIterations iterate_implicit_step(Eigen::VectorXd& solution, Eigen::I
                                                settings.max_iterations, picard.last_update));
   }
   const Eigen::VectorXd first_solution = solution;
-  IterationRun newton;
-  try {
-    newton = iterate_with(solution, n_velocity, settings, Linearisation::newton, keep_factorisation, true, next_iterate);
-    if (newton.converged) return {.solves = 1 + newton.solves};
-  } catch (const NumericalFailure&) {
-    // a singular or non-finite solve of a diverging iterate: Picard's iterations start afresh
-    newton.last_update = std::numeric_limits<double>::infinity();
-  }
+  const IterationRun newton =
+      iterate_with(solution, n_velocity, settings, Linearisation::newton, keep_factorisation, true, next_iterate);
+  if (newton.converged) return {.solves = 1 + newton.solves};
   solution = first_solution;
   const IterationRun picard =
       iterate_with(solution, n_velocity, settings, Linearisation::picard, false, false, next_iterate);

@@ -5,10 +5,12 @@
 //     beyond about 1.4), so the step must fall back to Picard's and still reach x*;
 //   - Picard's linearisation, A(x_k) x_{k+1} = b, contracts with factor |1 - x*/(b (1 + x*^2))| =
 //     0.16 at the root and converges from x0 = 3 (x1 = 1.20, x2 = 0.68, ...): no fallback needed;
+//   - a solve that fails during Newton's iterations (as a singular one would) falls back as well;
 //   - a budget too small for Picard's linear convergence ends in NumericalFailure.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "core/errors.hpp"
 #include "physics/unsteady_flow_solver.hpp"
@@ -23,14 +25,16 @@ const double root = std::tan(b);
 /// at x (factorise) or by the kept slope, as corrected_iterate does with a kept factorisation.
 struct ScalarModel {
   double kept_slope;
-  int solves = 0;
+  /// A solve whose result lies farther out fails as a singular or non-finite solve does.
+  double failing_beyond = std::numeric_limits<double>::infinity();
 
   Eigen::VectorXd operator()(const Eigen::VectorXd& iterate, bool factorise, Linearisation linearisation) {
-    ++solves;
     const double x = iterate[0];
     const double residual = b - std::atan(x);  // rhs - A(x) x, the same for both linearisations
     if (factorise) kept_slope = linearisation == Linearisation::newton ? 1.0 / (1.0 + x * x) : std::atan(x) / x;
-    return Eigen::VectorXd::Constant(1, x + residual / kept_slope);
+    const double next = x + residual / kept_slope;
+    if (std::abs(next) > failing_beyond) throw NumericalFailure(0.0, "the model's solve failed");
+    return Eigen::VectorXd::Constant(1, next);
   }
 };
 
@@ -39,9 +43,10 @@ NonlinearSolverSettings settings(Linearisation linearisation, int max_iterations
 }
 
 ImplicitStepIterations iterate_from(double x0, const NonlinearSolverSettings& s, bool keep_factorisation,
-                                    Eigen::VectorXd& solution) {
+                                    Eigen::VectorXd& solution,
+                                    double failing_beyond = std::numeric_limits<double>::infinity()) {
   solution = Eigen::VectorXd::Constant(1, x0);
-  ScalarModel model{1.0 / (1.0 + x0 * x0)};  // the first solve's factorisation, Newton's at x0
+  ScalarModel model{1.0 / (1.0 + x0 * x0), failing_beyond};  // the first solve's factorisation, Newton's at x0
   return iterate_implicit_step(solution, 1, s, keep_factorisation, 0.0,
                                [&](const Eigen::VectorXd& x, bool f, Linearisation l) { return model(x, f, l); });
 }
@@ -68,6 +73,14 @@ TEST(ImplicitStepIterations, DivergingNewtonFallsBackToPicardAndReachesTheRoot) 
     // few Newton ones that showed the divergence.
     EXPECT_LE(result.solves, 30);
   }
+}
+
+TEST(ImplicitStepIterations, AFailingSolveOfNewtonsIterationsFallsBackToPicardToo) {
+  // Newton's first iterate from 3 is -4.49: the solve fails there, Picard's never go beyond 3.
+  Eigen::VectorXd x;
+  const ImplicitStepIterations result = iterate_from(3.0, settings(Linearisation::newton), false, x, 4.0);
+  EXPECT_TRUE(result.picard_fallback);
+  EXPECT_NEAR(x[0], root, 1e-11);
 }
 
 TEST(ImplicitStepIterations, PicardConvergesFromTheFarGuessByItself) {
