@@ -33,6 +33,9 @@ struct Compression {
   double pressure_error = 0.0;            ///< mean pressure on the left side, relative to p0
   double volume_balance_error = 0.0;      ///< fluid volume gained vs block area lost, relative
   double last_change = 0.0;               ///< relative change of the displacement in the last step
+  /// the uniform strain fitted to the displacement of all block nodes (least squares about the
+  /// centre), relative to eps, minus 1
+  double fitted_strain_error = 0.0;
   int gmres_iterations = 0;               ///< most in a step
   Eigen::VectorXd displacement;
 };
@@ -88,6 +91,13 @@ Compression compress_block(int cells, int block_cells, FsiSettings settings, int
     for (int c = 0; c < dim; ++c) computed[c] = d[c * dofs.n_dofs() + dof];
     result.worst_displacement_error = std::max(result.worst_displacement_error, (computed - exact).norm() / scale);
   }
+  double fitted = 0.0, squared_distances = 0.0;
+  for (mesh::Index dof = 0; dof < dofs.n_dofs(); ++dof) {
+    const Vector<dim> r = points[dof] - Point<dim>::Constant(0.5);
+    for (int c = 0; c < dim; ++c) fitted += d[c * dofs.n_dofs() + dof] * r[c];
+    squared_distances += r.squaredNorm();
+  }
+  result.fitted_strain_error = fitted / squared_distances / strain<dim> - 1.0;
   result.pressure_error = std::abs(solver.flow().mean_pressure("left") / p0 - 1.0);
   // The last cut used d^(N-1), which the steady state makes d^N to last_change.
   const double side = upper - lower;
@@ -102,8 +112,26 @@ TEST(MonolithicFsiStep, ImmersedBlockReachesTheHydrostaticCompression) {
   EXPECT_LT(result.last_change, 1e-6);
   // measured 2.1 |eps| (the deformed load is |eps| smaller, more at the corners), on 24 and 48 cells
   EXPECT_LT(result.worst_displacement_error, 2.5 * std::abs(strain<2>));
+  // measured -1.00 |eps| on 24 and 48 cells: the load on the deformed block, (1 + eps) smaller
+  EXPECT_NEAR(result.fitted_strain_error, -std::abs(strain<2>), 0.1 * std::abs(strain<2>));
   EXPECT_LT(result.pressure_error, 1e-7);
   EXPECT_LT(result.volume_balance_error, 5e-3);
+}
+
+TEST(MonolithicFsiStep, ImmersedBlockReachesTheHydrostaticCompressionIn3D) {
+  // The 3D step as the sector and full pump solvers run it (GMRES with the block Gauss-Seidel
+  // preconditioner), on a coarse mesh: 8^3 background cells, the block 3 cells wide in it and 2^3
+  // P2 cells, 120 steps to the steady state. Its corners and edges are cut through by cells as
+  // large as a third of the block, so the load there is misplaced: the boundary displacement is
+  // off by up to 12.7 |eps| of |eps| L / 2 (2D at 8 cells: 2.6, at 16: 10.1, at 24: 2.1), the
+  // uniform strain fitted to all nodes by -3.1 |eps| (2D at 8 cells: -1.2, on fine meshes -1.0).
+  const Compression result = compress_block<3>(8, 2, {.solver = MonolithicSolver::gmres_block_gauss_seidel}, 120);
+  EXPECT_LT(result.last_change, 1e-6);
+  EXPECT_LT(std::abs(result.fitted_strain_error), 3.5 * std::abs(strain<3>));
+  EXPECT_LT(result.worst_displacement_error, 14.0 * std::abs(strain<3>));
+  EXPECT_LT(result.pressure_error, 1e-7);
+  EXPECT_LT(result.volume_balance_error, 1.2e-2);  // measured 8.2e-3
+  EXPECT_LT(result.worst_mass_residual, 3e-8);
 }
 
 TEST(MonolithicFsiStep, EveryStepClosesTheMassBalance) {
