@@ -91,26 +91,24 @@ IterationRun iterate_with(Eigen::VectorXd& solution, Eigen::Index n_velocity, co
 ImplicitStepIterations iterate_implicit_step(Eigen::VectorXd& solution, Eigen::Index n_velocity,
                                              const NonlinearSolverSettings& settings, bool keep_factorisation,
                                              double time_s, const NextIterate& next_iterate) {
-  if (settings.linearisation == Linearisation::picard) {
-    const IterationRun picard =
-        iterate_with(solution, n_velocity, settings, Linearisation::picard, keep_factorisation, false, next_iterate);
-    if (picard.converged) return {.solves = 1 + picard.solves};
+  // Only Newton's iterations stop on divergence and have a fallback.
+  const bool newton = settings.linearisation == Linearisation::newton;
+  const Eigen::VectorXd first_solution = solution;
+  const IterationRun first = iterate_with(solution, n_velocity, settings, settings.linearisation, keep_factorisation,
+                                          newton, next_iterate);
+  if (first.converged) return {.solves = 1 + first.solves};
+  if (!newton)
     throw NumericalFailure(time_s, fmt::format("unsteady flow: the implicit step did not converge in {} iterations "
                                                "(last relative update {:.3e})",
-                                               settings.max_iterations, picard.last_update));
-  }
-  const Eigen::VectorXd first_solution = solution;
-  const IterationRun newton =
-      iterate_with(solution, n_velocity, settings, Linearisation::newton, keep_factorisation, true, next_iterate);
-  if (newton.converged) return {.solves = 1 + newton.solves};
+                                               settings.max_iterations, first.last_update));
   solution = first_solution;
   const IterationRun picard =
       iterate_with(solution, n_velocity, settings, Linearisation::picard, false, false, next_iterate);
-  if (picard.converged) return {.solves = 1 + newton.solves + picard.solves, .picard_fallback = true};
+  if (picard.converged) return {.solves = 1 + first.solves + picard.solves, .picard_fallback = true};
   throw NumericalFailure(time_s, fmt::format("unsteady flow: the implicit step did not converge: Newton's iterations "
                                              "diverged (relative update {:.3e}), then Picard's did not converge in {} "
                                              "iterations (last relative update {:.3e})",
-                                             newton.last_update, settings.max_iterations, picard.last_update));
+                                             first.last_update, settings.max_iterations, picard.last_update));
 }
 
 Eigen::VectorXd corrected_iterate(const LinearSystem& system, const Eigen::VectorXd& iterate,

@@ -78,12 +78,14 @@ mesh::Index dof_at_point_a(const fem::DofMap<2>& dofs) {
 /// The second-order axial displacement of the beam's tip that linear elasticity leaves out: a
 /// centreline bent to u_y(x) shortens its projection by ½∫(∂u_y/∂x)² dx (Green-Lagrange strain
 /// of a beam at small rotation; the benchmark's St. Venant-Kirchhoff solid has it). Integrated over
-/// the structure nodes on the centreline y = 0.2, between neighbours, where u_y is the beam's.
+/// the structure nodes on the beam's centreline, between neighbours, where u_y is the beam's.
 double foreshortening(const fem::DofMap<2>& dofs, const Eigen::VectorXd& displacement) {
+  constexpr double centreline_y = 0.5 * (beam_bottom + beam_top);
   const auto points = dofs.dof_coordinates();
   std::vector<std::pair<double, double>> centreline;  // (x, u_y)
   for (mesh::Index d = 0; d < dofs.n_dofs(); ++d)
-    if (std::abs(points[d][1] - centre[1]) < 1e-12) centreline.emplace_back(points[d][0], displacement[dofs.n_dofs() + d]);
+    if (std::abs(points[d][1] - centreline_y) < 1e-12)
+      centreline.emplace_back(points[d][0], displacement[dofs.n_dofs() + d]);
   std::ranges::sort(centreline);
   double shortening = 0.0;
   for (std::size_t k = 1; k < centreline.size(); ++k) {

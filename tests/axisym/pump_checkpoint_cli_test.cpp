@@ -4,7 +4,8 @@
 //     through the interruption path (the test hook WMBP_STOP_AFTER_STEPS raises SIGINT there)
 //     exits 130 with status "interrupted", a time series up to step 10 and a checkpoint; resumed
 //     with checkpoints and stopped again after step 13, then resumed from there (keeping the
-//     interval: its last checkpoint is step 15), it ends with the reference's summary (every number but wall_s and step_times_s) to 1e-10
+//     interval: its last checkpoint is step 15), it ends with the reference's summary (every
+//     number but wall_s and step_times_s) to 1e-10
 //     and the reference's fields.pvd (levels 0, 3, ..., 15: those up to step 10 kept, the others
 //     written by the resumed run), character for character;
 //   - resuming the reference from its last periodic checkpoint (step 15) gives its summary and its
