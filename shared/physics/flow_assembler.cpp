@@ -111,7 +111,7 @@ void FlowAssembler<Space>::add_nitsche(LinearSystem& system, const NitscheCondit
     // h_K of the background cell in the penalty gamma mu / h_K, also on a cut cell
     add_local(assembler, system, rows,
               nitsche_dirichlet_system(values, std::span(points.normals), space_.mesh().cell_diameter(points.cell),
-                                       parameters_, condition.velocity));
+                                       parameters_, condition.velocity, condition.components));
   });
 }
 

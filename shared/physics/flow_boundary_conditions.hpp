@@ -4,7 +4,8 @@
 ///   VelocityCondition  strong Dirichlet on some or all velocity components (no-slip, inflow profile,
 ///                      zero tangential velocity at a pressure inlet or outlet);
 ///   TractionCondition  sigma n = t, e.g. the prescribed pressures of Eq. (3.38), t = -P n;
-///   NitscheCondition   u = g imposed weakly, Eq. (3.36).
+///   NitscheCondition   u = g imposed weakly, Eq. (3.36), or only its normal part u . n = g . n with
+///                      zero tangential traction (a symmetry plane, Eq. 3.8).
 /// A boundary with no condition is a do-nothing outlet, sigma n = 0 (the natural condition of the
 /// stress form 2 mu (D(u), D(v))). In axisymmetry the axis r = 0 gets u_r = 0 without being listed.
 /// On a cut mesh a condition on a tagged boundary acts on the fluid part of its facets.
@@ -40,10 +41,17 @@ struct TractionCondition {
   TractionField<dim> traction;  ///< sigma n as a function of point and outward normal [Pa]
 };
 
+/// Which part of u = g a NitscheCondition imposes.
+enum class NitscheComponents {
+  all,    ///< u = g
+  normal  ///< u . n = g . n; the tangential traction is zero (slip)
+};
+
 template <int dim>
 struct NitscheCondition {
   std::string boundary;
   VectorField<dim> velocity;  ///< boundary velocity [m/s]
+  NitscheComponents components = NitscheComponents::all;
 };
 
 template <int dim>
@@ -74,6 +82,14 @@ VelocityCondition<dim> zero_tangential_velocity(std::string boundary, int normal
 template <int dim>
 NitscheCondition<dim> weak_no_slip(std::string boundary) {
   return {std::move(boundary), [](const Point<dim>&) { return Vector<dim>::Zero().eval(); }};
+}
+
+/// A symmetry plane or free-slip wall, thesis Eq. (3.8): u . n = 0 and zero tangential traction,
+/// imposed weakly so that the plane may have any orientation (a strong VelocityCondition holds
+/// whole Cartesian components only) and may be cut by the bodies like any tagged boundary.
+template <int dim>
+NitscheCondition<dim> weak_slip(std::string boundary) {
+  return {std::move(boundary), [](const Point<dim>&) { return Vector<dim>::Zero().eval(); }, NitscheComponents::normal};
 }
 
 /// The traction -P n of a boundary held at the pressure P [Pa], thesis Eq. (3.38).

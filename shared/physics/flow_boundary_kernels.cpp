@@ -37,32 +37,36 @@ template <int dim, fem::CoordinateSystem Coords>
 LocalSystem<CellUnknowns<dim>> nitsche_dirichlet_system(const FlowCellValues<dim, Coords>& values,
                                                         std::span<const Vector<dim>> normals, double cell_diameter,
                                                         const FlowParameters& parameters,
-                                                        const VectorField<dim>& velocity) {
+                                                        const VectorField<dim>& velocity,
+                                                        NitscheComponents components) {
   require_normal_per_point(values, normals);
   using Unknowns = CellUnknowns<dim>;
   constexpr int n = dim + 1, pressure = Unknowns::pressure;
   const double mu = parameters.fluid.viscosity;
   const double penalty = parameters.penalties.nitsche * mu / cell_diameter;
+  const bool slip = components == NitscheComponents::normal;
   LocalSystem<Unknowns> local;
   VectorBasisAtPoint<dim, Coords> basis;
-  std::array<Eigen::Vector3d, dim * n> viscous_traction;  // 2 mu D(phi_j e_d) n of each basis function
+  std::array<Eigen::Vector3d, dim * n> viscous_traction;  // P 2 mu D(phi_j e_d) n of each basis function
   for (int q = 0; q < values.n_points(); ++q) {
     basis.evaluate(values.values(q), values.gradients(q), values.point(q));
     const auto& phi = values.values(q);
     const Vector<dim>& normal = normals[q];
     const Eigen::Vector3d normal3 = embed(normal);
-    const Eigen::Vector3d g3 = embed(velocity(values.point(q)));
+    // P = I, or n n^T for slip: applied to the traction and to g, and to u and v in the penalty
+    const Eigen::Matrix3d projection = slip ? (normal3 * normal3.transpose()).eval() : Eigen::Matrix3d::Identity();
+    const Eigen::Vector3d g3 = projection * embed(velocity(values.point(q)));
     const double w = values.JxW(q);
     for (int d = 0; d < dim; ++d)
-      for (int j = 0; j < n; ++j) viscous_traction[d * n + j] = 2.0 * mu * basis.strain(d, j) * normal3;
+      for (int j = 0; j < n; ++j) viscous_traction[d * n + j] = projection * (2.0 * mu * basis.strain(d, j) * normal3);
     for (int c = 0; c < dim; ++c)
       for (int i = 0; i < n; ++i) {
         const int row = Unknowns::index(c, i);
         const Eigen::Vector3d& test_traction = viscous_traction[c * n + i];
         for (int d = 0; d < dim; ++d)
           for (int j = 0; j < n; ++j) {
-            double entry = -viscous_traction[d * n + j][c] * phi[i] - test_traction[d] * phi[j];
-            if (c == d) entry += penalty * phi[i] * phi[j];
+            const double entry = -viscous_traction[d * n + j][c] * phi[i] - test_traction[d] * phi[j] +
+                                 penalty * projection(c, d) * phi[i] * phi[j];
             local.matrix(row, Unknowns::index(d, j)) += w * entry;
           }
         for (int j = 0; j < n; ++j) {
@@ -136,7 +140,7 @@ double data_flux(const FlowCellValues<dim, Coords>& values, std::span<const Vect
       const FlowCellValues<dim, Coords>&, std::span<const Vector<dim>>, const TractionField<dim>&);          \
   template LocalSystem<CellUnknowns<dim>> nitsche_dirichlet_system<dim, Coords>(                             \
       const FlowCellValues<dim, Coords>&, std::span<const Vector<dim>>, double, const FlowParameters&,       \
-      const VectorField<dim>&);                                                                              \
+      const VectorField<dim>&, NitscheComponents);                                                           \
   template double normal_flux<dim, Coords>(const FlowCellValues<dim, Coords>&, std::span<const Vector<dim>>, \
                                            const CellUnknowns<dim>::Vector&);
 WMBP_FOR_EACH_FLOW_GEOMETRY(WMBP_INSTANTIATE)

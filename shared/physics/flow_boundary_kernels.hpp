@@ -5,6 +5,7 @@
 /// CellUnknowns order. The same kernels serve the facets of a fitted mesh and the interface pieces
 /// of a cut cell.
 #include "physics/boundary_points.hpp"
+#include "physics/flow_boundary_conditions.hpp"
 #include "physics/flow_cell_kernels.hpp"
 
 #include <span>
@@ -25,11 +26,15 @@ typename CellUnknowns<dim>::Vector traction_vector(const FlowCellValues<dim, Coo
 /// those in g. The pressure enters the adjoint term with the sign that keeps the velocity-pressure
 /// coupling skew-symmetric, as in the Stokes cell kernel and the DG term of Eq. (3.37); the
 /// viscous part is symmetric. `cell_diameter` is h_K of the (background) cell [m].
+/// With `components` = normal the velocities u, g and the test function v of the viscous and
+/// penalty terms are projected on the normal, (u . n) n (slip: Freund & Stenberg 1995, Urquiza et
+/// al. 2014); the pressure terms hold only u . n anyway. The tangential traction is then zero.
 template <int dim, fem::CoordinateSystem Coords>
 LocalSystem<CellUnknowns<dim>> nitsche_dirichlet_system(const FlowCellValues<dim, Coords>& values,
                                                         std::span<const Vector<dim>> normals, double cell_diameter,
                                                         const FlowParameters& parameters,
-                                                        const VectorField<dim>& velocity);
+                                                        const VectorField<dim>& velocity,
+                                                        NitscheComponents components = NitscheComponents::all);
 
 /// Volume flux int u . n through the points of the local flow coefficients `local` [m^3/s]
 /// (planar: [m^2/s] per unit depth). Axisymmetric fluxes are those of the full revolution.
@@ -66,7 +71,7 @@ double data_flux(const FlowCellValues<dim, Coords>& values, std::span<const Vect
       const FlowCellValues<dim, Coords>&, std::span<const Vector<dim>>, const TractionField<dim>&);                 \
   extern template LocalSystem<CellUnknowns<dim>> nitsche_dirichlet_system<dim, Coords>(                             \
       const FlowCellValues<dim, Coords>&, std::span<const Vector<dim>>, double, const FlowParameters&,              \
-      const VectorField<dim>&);                                                                                     \
+      const VectorField<dim>&, NitscheComponents);                                                                  \
   extern template double normal_flux<dim, Coords>(const FlowCellValues<dim, Coords>&, std::span<const Vector<dim>>, \
                                                   const CellUnknowns<dim>::Vector&);
 WMBP_FOR_EACH_FLOW_GEOMETRY(WMBP_DECLARE)

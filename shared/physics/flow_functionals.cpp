@@ -60,9 +60,9 @@ Vector<dim> reaction_force(const Eigen::VectorXd& residual, const fem::BlockLayo
 template <int dim, fem::CoordinateSystem Coords>
 Vector<dim> nitsche_force(const FlowCellValues<dim, Coords>& values, std::span<const Vector<dim>> normals,
                           double cell_diameter, const FlowParameters& parameters, const VectorField<dim>& velocity,
-                          const typename CellUnknowns<dim>::Vector& local) {
+                          const typename CellUnknowns<dim>::Vector& local, NitscheComponents components) {
   using Unknowns = CellUnknowns<dim>;
-  const auto nitsche = nitsche_dirichlet_system(values, normals, cell_diameter, parameters, velocity);
+  const auto nitsche = nitsche_dirichlet_system(values, normals, cell_diameter, parameters, velocity, components);
   const typename Unknowns::Vector residual = nitsche.matrix * local - nitsche.rhs;
   // Sum over the nodes of each velocity component: the residual tested with v = e_k.
   return Unknowns::nodal(residual).template leftCols<dim>().colwise().sum().transpose();
@@ -75,7 +75,7 @@ Vector<Space::dimension> nitsche_force(const Space& space, const FlowParameters&
   Vector<Space::dimension> force = Vector<Space::dimension>::Zero();
   visit_boundary(space, solution, condition.boundary, [&](const auto& values, const auto& points, const auto& local) {
     force += nitsche_force(values, std::span(points.normals), space.mesh().cell_diameter(points.cell), parameters,
-                           condition.velocity, local);
+                           condition.velocity, local, condition.components);
   });
   return force;
 }
@@ -85,7 +85,7 @@ template Vector<3> reaction_force(const Eigen::VectorXd&, const fem::BlockLayout
 #define WMBP_INSTANTIATE(dim, Coords)                                                                               \
   template Vector<dim> nitsche_force<dim, Coords>(const FlowCellValues<dim, Coords>&, std::span<const Vector<dim>>, \
                                                   double, const FlowParameters&, const VectorField<dim>&,           \
-                                                  const CellUnknowns<dim>::Vector&);
+                                                  const CellUnknowns<dim>::Vector&, NitscheComponents);
 WMBP_FOR_EACH_FLOW_GEOMETRY(WMBP_INSTANTIATE)
 #undef WMBP_INSTANTIATE
 #define WMBP_INSTANTIATE(...)                                                                                   \

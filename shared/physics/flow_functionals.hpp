@@ -60,7 +60,8 @@ Vector<dim> reaction_force(const Eigen::VectorXd& residual, const fem::BlockLayo
 template <int dim, fem::CoordinateSystem Coords>
 Vector<dim> nitsche_force(const FlowCellValues<dim, Coords>& values, std::span<const Vector<dim>> normals,
                           double cell_diameter, const FlowParameters& parameters, const VectorField<dim>& velocity,
-                          const typename CellUnknowns<dim>::Vector& local);
+                          const typename CellUnknowns<dim>::Vector& local,
+                          NitscheComponents components = NitscheComponents::all);
 
 /// The force on a whole Nitsche boundary (on a cut mesh also the embedded interface).
 template <FlowSpace Space>
@@ -73,7 +74,8 @@ extern template Vector<3> reaction_force(const Eigen::VectorXd&, const fem::Bloc
 #define WMBP_DECLARE(dim, Coords)                                                                                     \
   extern template Vector<dim> nitsche_force<dim, Coords>(const FlowCellValues<dim, Coords>&,                          \
                                                          std::span<const Vector<dim>>, double, const FlowParameters&, \
-                                                         const VectorField<dim>&, const CellUnknowns<dim>::Vector&);
+                                                         const VectorField<dim>&, const CellUnknowns<dim>::Vector&,     \
+                                                         NitscheComponents);
 WMBP_FOR_EACH_FLOW_GEOMETRY(WMBP_DECLARE)
 #undef WMBP_DECLARE
 #define WMBP_DECLARE(...)                                                                                    \

@@ -2,6 +2,7 @@
 # the long refinement sequences and the DFG 2D-1 convergence table.
 wmbp_add_test(physics_flow_kernels_test SOURCES flow_kernels_test.cpp LIBS wmbp_physics)
 wmbp_add_test(physics_channel_flow_test SOURCES channel_flow_test.cpp LIBS wmbp_physics)
+wmbp_add_test(physics_slip_planes_test SOURCES slip_planes_test.cpp LIBS wmbp_physics)
 wmbp_add_test(physics_manufactured_flow_test SOURCES manufactured_flow_test.cpp LIBS wmbp_physics)
 wmbp_add_test(physics_dfg_benchmark_test SOURCES dfg_benchmark_test.cpp LIBS wmbp_physics)
 wmbp_add_test(physics_cut_flow_test SOURCES cut_flow_test.cpp LIBS wmbp_physics)
