@@ -3,7 +3,8 @@
 /// in the reference configuration), the entry point of shared/structure:
 ///   setup: the P2 (default) or P1 displacement dofs and the prescribed motion on tagged
 ///          boundaries (plus u_r = 0 on the axis in axisymmetry);
-///   assemble: mass and stiffness (structure_matrices.hpp);
+///   assemble: mass and stiffness (structure_matrices.hpp), with the Nitsche terms of sliding
+///          planes on tagged boundaries in the stiffness (sliding_planes.hpp);
 ///   use: modes (modal_solver.hpp), time stepping with NewmarkScheme or BackwardScheme
 ///        (time_integration.hpp), von Mises stress (von_mises.hpp).
 ///
@@ -15,11 +16,14 @@
 ///   const auto stress = membrane.cell_von_mises(newmark.state().displacement);
 #include "structure/dirichlet_motion.hpp"
 #include "structure/modal_solver.hpp"
+#include "structure/sliding_planes.hpp"
 #include "structure/structure_matrices.hpp"
 #include "structure/time_integration.hpp"
 #include "structure/von_mises.hpp"
 
+#include <string>
 #include <type_traits>
+#include <vector>
 
 namespace wmbp::structure {
 
@@ -28,13 +32,17 @@ class ElasticStructure {
  public:
   static constexpr bool axisymmetric = std::is_same_v<Coords, fem::Axisymmetric>;
 
-  /// `mesh` must outlive the structure; `degree` 2 (default) or 1.
+  /// `mesh` must outlive the structure; `degree` 2 (default) or 1; `sliding_planes` the tags of
+  /// the boundaries where d . n = 0 with no tangential traction (thesis Eq. 3.9), any orientation.
   ElasticStructure(const mesh::SimplexMesh<dim>& mesh, const ElasticMaterial& material,
-                   std::vector<PrescribedMotion<dim>> motion, int degree = 2)
+                   std::vector<PrescribedMotion<dim>> motion, int degree = 2,
+                   const std::vector<std::string>& sliding_planes = {})
       : material_(material),
         dofs_(mesh, degree),
         motion_(dofs_, std::move(motion), axisymmetric),
-        matrices_(assemble_structure_matrices<dim, Coords>(dofs_, material)) {}
+        matrices_(assemble_structure_matrices<dim, Coords>(dofs_, material)) {
+    add_sliding_planes<dim, Coords>(matrices_, dofs_, material, sliding_planes, sliding_plane_penalty(degree));
+  }
 
   const ElasticMaterial& material() const { return material_; }
   /// Scalar dofs; the displacement has dim components in displacement_layout(dofs()).
