@@ -42,7 +42,7 @@ MonolithicFsiSolver<dim, Coords>::MonolithicFsiSolver(const mesh::SimplexMesh<di
       contact_(contact),
       problem_(std::move(problem)),
       settings_(settings),
-      surface_(structure.dofs()),
+      surface_(structure.dofs(), problem_.structure_mirror_planes),
       trace_(surface_, structure.dofs()) {
   if (!(settings_.time_step_s > 0.0)) throw std::invalid_argument("FSI: the time step must be positive");
   physics::UnsteadyFlowProblem<dim> flow = problem_.flow;

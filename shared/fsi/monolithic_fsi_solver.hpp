@@ -84,6 +84,10 @@ struct FsiProblem {
   physics::UnsteadyFlowProblem<dim> flow;
   /// Bodies moved rigidly by a prescribed motion, or fixed (must outlive the solver).
   std::vector<std::shared_ptr<levelset::MovingBody<dim>>> rigid_bodies;
+  /// Facet tags of the structure mesh on symmetry planes of the scene (a sector's cut planes):
+  /// the fluid sees the structure's surface continued by its mirror images there
+  /// (StructureSurface), not the plane facets.
+  std::vector<std::string> structure_mirror_planes;
 };
 
 struct FsiSettings {

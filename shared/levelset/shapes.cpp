@@ -102,11 +102,18 @@ void BodyOfRevolution::evaluate(std::span<const Point<3>> points, double band_m,
   cross_section_->band_values(meridian_points, band_m, phi);
 }
 
+template <int dim>
+Grown<dim>::Grown(LevelSetPtr<dim> body, double margin_m) : body_(std::move(body)), margin_(margin_m) {
+  if (!(margin_m >= 0.0)) throw std::invalid_argument("Grown: the margin must not be negative");
+}
+
 template class Ball<2>;
 template class Ball<3>;
 template class HalfSpace<2>;
 template class HalfSpace<3>;
 template class Box<2>;
 template class Box<3>;
+template class Grown<2>;
+template class Grown<3>;
 
 }  // namespace wmbp::levelset

@@ -82,11 +82,32 @@ class BodyOfRevolution final : public LevelSet<3> {
   LevelSetPtr<2> cross_section_;
 };
 
+/// A body grown by `margin` in every direction: φ − margin, its surface moved outward by that much
+/// (up to the kinks of φ, where the offset of an exact distance is exact anyway). Keeps the quality
+/// of φ. Used to close the gap that a faceted neighbour leaves against an exact curved face (the
+/// chords of a revolved membrane mesh's rim inside the exact holder, which would otherwise leave
+/// thin fluid pockets between them).
+template <int dim>
+class Grown final : public LevelSet<dim> {
+ public:
+  Grown(LevelSetPtr<dim> body, double margin_m);
+
+  double value(const Point<dim>& x) const override { return body_->value(x) - margin_; }
+  Vector<dim> gradient(const Point<dim>& x) const override { return body_->gradient(x); }
+  DistanceQuality quality() const override { return body_->quality(); }
+
+ private:
+  LevelSetPtr<dim> body_;
+  double margin_;
+};
+
 extern template class Ball<2>;
 extern template class Ball<3>;
 extern template class HalfSpace<2>;
 extern template class HalfSpace<3>;
 extern template class Box<2>;
 extern template class Box<3>;
+extern template class Grown<2>;
+extern template class Grown<3>;
 
 }  // namespace wmbp::levelset

@@ -50,5 +50,46 @@ TEST(StructureSurface, FollowsADisplacementAndMapsBackToTheMaterialPoint) {
   EXPECT_DOUBLE_EQ(right, 2.0);  // a cell at the right side owns it
 }
 
+// The rectangle as the half x >= 0 of [-2, 2] x [0, 1]: its side x = 0 ("left") a mirror plane.
+TEST(StructureSurface, ContinuesAcrossAMirrorPlaneAsTheSymmetricStructure) {
+  const auto mesh = rectangle();
+  const fem::DofMap<2> dofs(mesh, 2);
+  StructureSurface<2> surface(dofs, {"left"});
+  EXPECT_NEAR(surface.level_set()->value({0.0, 0.5}), -0.5, 1e-14);   // on the plane: inside, not on the surface
+  EXPECT_NEAR(surface.level_set()->value({0.1, 0.5}), -0.5, 1e-14);   // without the mirror: -0.1
+  EXPECT_NEAR(surface.level_set()->value({-1.0, 1.3}), 0.3, 1e-14);   // above the image
+  EXPECT_NEAR(surface.level_set()->value({-2.4, 0.5}), 0.4, 1e-14);   // beyond the image's far side
+  // d = (0.1 x, 0.05 + 0.2 y) keeps the plane (d_x = 0 at x = 0): the union is [-2.2, 2.2] x [0.05, 1.25].
+  const auto points = dofs.dof_coordinates();
+  Eigen::VectorXd displacement(2 * dofs.n_dofs());
+  for (mesh::Index d = 0; d < dofs.n_dofs(); ++d) {
+    displacement[d] = 0.1 * points[d][0];
+    displacement[dofs.n_dofs() + d] = 0.05 + 0.2 * points[d][1];
+  }
+  surface.deform(displacement);
+  EXPECT_NEAR(surface.level_set()->value({0.0, 0.6}), -0.55, 1e-14);
+  EXPECT_NEAR(surface.level_set()->value({-2.3, 0.6}), 0.1, 1e-14);
+  // A fluid point above the image at x = -1.1 belongs to the material point (1.0, 1.0) of the original.
+  const MaterialPoint<2> top = surface.material_point({-1.1, 1.26});
+  EXPECT_NEAR(top.position[0], 1.0, 1e-13);
+  EXPECT_NEAR(top.position[1], 1.0, 1e-13);
+  EXPECT_NEAR(top.deformed[0], 1.1, 1e-13);
+  EXPECT_NEAR(top.deformed[1], 1.25, 1e-13);
+}
+
+// Two mirror planes, x = 0 and x = 2: the images [-2, 0] and [2, 4] close the surface at x = -2
+// and x = 4 with the other plane's facets.
+TEST(StructureSurface, IsClosedByTheImagesInTwoMirrorPlanes) {
+  const auto mesh = rectangle();
+  const fem::DofMap<2> dofs(mesh, 2);
+  const StructureSurface<2> surface(dofs, {"left", "right"});
+  const auto& phi = *surface.level_set();
+  for (const double x : {0.0, 1.0, 2.0}) EXPECT_NEAR(phi.value({x, 0.5}), -0.5, 1e-14);
+  EXPECT_NEAR(phi.value({3.9, 0.5}), -0.1, 1e-14);
+  EXPECT_NEAR(phi.value({-2.2, 0.5}), 0.2, 1e-14);
+  EXPECT_NEAR(phi.value({2.0, 1.4}), 0.4, 1e-14);
+  EXPECT_THROW(StructureSurface<2>(dofs, {"no such side"}), std::out_of_range);
+}
+
 }  // namespace
 }  // namespace wmbp::fsi
