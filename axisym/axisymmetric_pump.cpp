@@ -1,6 +1,6 @@
 #include "axisym/axisymmetric_pump.hpp"
 
-#include "levelset/motion_laws.hpp"
+#include "axisym/pump_scene.hpp"
 
 #include <fmt/format.h>
 
@@ -17,44 +17,6 @@ constexpr int envelope_point_count = 41;
 
 std::string tag(pump::EdgeTag edge) { return std::string(pump::tag_name(edge)); }
 
-/// The contact penalty's h (gamma_c = gamma_c0 / h): the mean length of the flange facets the
-/// membrane can reach (radius up to its rim), the fluid mesh size where contact happens.
-double flange_mesh_size(const mesh::SimplexMesh<2>& background, double rim_radius) {
-  double length = 0.0;
-  int count = 0;
-  for (const pump::EdgeTag flange : {pump::EdgeTag::upper_flange, pump::EdgeTag::lower_flange})
-    for (const mesh::Index f : background.facets_with_tag(tag(flange))) {
-      const auto points = background.facet_points(f);
-      if (0.5 * (points[0][0] + points[1][0]) > rim_radius) continue;
-      length += (points[1] - points[0]).norm();
-      ++count;
-    }
-  return length / count;
-}
-
-std::shared_ptr<levelset::MovingBody<2>> moving_with_holder(levelset::LevelSetPtr<2> body,
-                                                            const pump::HolderMotion& motion) {
-  return std::make_shared<levelset::MovingBody<2>>(std::move(body), levelset::axial_stroke_motion<2>(motion));
-}
-
-physics::UnsteadyFlowProblem<2> flow_problem(const PumpCase& settings) {
-  physics::UnsteadyFlowProblem<2> flow;
-  flow.parameters = settings.flow;
-  flow.convection = settings.scene.convection;
-  const double inlet = settings.operating_point.inlet_pressure_Pa(), outlet = settings.operating_point.outlet_pressure_Pa;
-  flow.boundary_conditions = [inlet, outlet](double) {
-    physics::FlowBoundaryConditions<2> conditions;
-    for (const pump::EdgeTag wall : {pump::EdgeTag::wall, pump::EdgeTag::upper_flange, pump::EdgeTag::lower_flange})
-      conditions.velocity.push_back(physics::no_slip<2>(tag(wall)));
-    conditions.traction = {physics::prescribed_pressure<2>(tag(pump::EdgeTag::inlet), inlet),
-                           physics::prescribed_pressure<2>(tag(pump::EdgeTag::outlet), outlet)};
-    return conditions;
-  };
-  // Both ports see reversed flow during part of every period (thesis Fig. 4.12).
-  flow.backflow_stabilised = {tag(pump::EdgeTag::inlet), tag(pump::EdgeTag::outlet)};
-  return flow;
-}
-
 }  // namespace
 
 AxisymmetricPump::AxisymmetricPump(const pump::CrossSection& section, const mesh::SimplexMesh<2>& background,
@@ -67,30 +29,14 @@ AxisymmetricPump::AxisymmetricPump(const pump::CrossSection& section, const mesh
                 settings.numerics.membrane_degree),
       deformed_(membrane_.dofs()),
       pump_head_(pump::pump_head_region(section)) {
-  fsi::FsiProblem<2> problem{.flow = flow_problem(settings), .rigid_bodies = {}};
-  problem.rigid_bodies.push_back(moving_with_holder(pump::holder_level_set(section), motion_));
-  if (settings.scene.magnet_ring) problem.rigid_bodies.push_back(moving_with_holder(pump::ring_level_set(section), motion_));
-  // Without contact the flanges still stop a membrane that crosses them (penalty 0: only the
-  // crossing check), as a numerical failure with a penetration diagnostic.
-  structure::ContactParameters contact = settings.contact;
-  if (!settings.scene.contact) contact.penalty = 0.0;
-  contact.mesh_size = flange_mesh_size(background, section.membrane_points.trailing_edge[0]);
-  std::vector<std::shared_ptr<const structure::ContactWall<2>>> flanges;
-  for (const pump::EdgeTag flange : {pump::EdgeTag::upper_flange, pump::EdgeTag::lower_flange})
-    flanges.push_back(std::make_shared<structure::FacetWall<2>>(tag(flange), background, tag(flange)));
-  contact_ = std::make_unique<structure::ContactModel<2, Coords>>(membrane_.dofs(), std::move(flanges), contact,
+  fsi::FsiProblem<2> problem{.flow = pump_flow_problem<2>(settings), .rigid_bodies = {}, .structure_mirror_planes = {}};
+  problem.rigid_bodies.push_back(moving_with_holder<2>(pump::holder_level_set(section), motion_));
+  if (settings.scene.magnet_ring) problem.rigid_bodies.push_back(moving_with_holder<2>(pump::ring_level_set(section), motion_));
+  contact_ = std::make_unique<structure::ContactModel<2, Coords>>(membrane_.dofs(), flange_walls(background),
+                                                                  pump_contact_parameters(settings, section, background),
                                                                   std::vector{tag(pump::EdgeTag::membrane_surface)});
-  solver_ = std::make_unique<fsi::MonolithicFsiSolver<2, Coords>>(
-      background, membrane_, std::move(problem),
-      fsi::FsiSettings{.time_step_s = settings.time_step_s(),
-                       .fluid_scheme = settings.numerics.fluid_scheme,
-                       .structure_scheme = settings.numerics.structure_scheme,
-                       .geometry = settings.numerics.geometry,
-                       .geometry_iterations = settings.numerics.geometry_iterations,
-                       .geometry_tolerance = settings.numerics.geometry_tolerance,
-                       .convection = settings.numerics.convection,
-                       .nonlinear = settings.numerics.nonlinear},
-      contact_.get());
+  solver_ = std::make_unique<fsi::MonolithicFsiSolver<2, Coords>>(background, membrane_, std::move(problem),
+                                                                  pump_fsi_settings(settings), contact_.get());
   solver_->initialise(0.0);
   if (settings.hemolysis.enabled) {
     hemolysis_ = Eigen::VectorXd::Zero(solver_->flow().space().layout().scalar_dofs);
