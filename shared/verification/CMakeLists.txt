@@ -55,3 +55,7 @@ target_sources(wmbp_verification_core PRIVATE sudden_expansion_case.cpp)
 
 # The flow probes of issue 8 (physics/flow_probes.hpp) against the spaces' own cell values.
 target_sources(wmbp_verification_core PRIVATE probes_consistency_case.cpp)
+
+# The cut planes of the 120-degree sector of issue 7: a 3D sector with weak symmetry planes against the
+# axisymmetric solution.
+target_sources(wmbp_verification_core PRIVATE stokes_sector_case.cpp)

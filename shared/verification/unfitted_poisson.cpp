@@ -5,12 +5,35 @@
 #include "fem/direct_solver.hpp"
 #include "fem/facet_values.hpp"
 
+#include <algorithm>
+
 namespace wmbp::verification {
 namespace {
 
 template <int dim>
 fem::BlockLayout scalar_layout(const cut::FluidDomain<dim>& domain) {
   return {domain.n_dofs(), 1};
+}
+
+template <int dim>
+bool is_dirichlet(const PoissonData<dim>& data, int tag) {
+  return std::ranges::find(data.dirichlet_tags, tag) != data.dirichlet_tags.end();
+}
+
+/// Nitsche's terms of u = g, thesis Eq. (3.36) on the fluid side, at the points of `values`
+/// (reinitialised on a piece of Σ_h or Γ_D), outward(q) the unit normal out of Ω_h at point q:
+/// added to the cell's matrix and load.
+template <int dim, fem::CoordinateSystem Coords, class Outward>
+void add_nitsche_terms(const fem::CellValues<dim, 1, Coords>& values, double penalty, Outward outward,
+                       const fem::ScalarField<dim>& g, Eigen::Matrix<double, dim + 1, dim + 1>& local,
+                       Eigen::Matrix<double, dim + 1, 1>& load) {
+  for (int q = 0; q < values.n_points(); ++q) {
+    const Eigen::Matrix<double, dim + 1, 1> normal_derivatives = values.gradients(q) * outward(q);
+    const auto& phi = values.values(q);
+    local += values.JxW(q) * (penalty * phi * phi.transpose() - phi * normal_derivatives.transpose() -
+                              normal_derivatives * phi.transpose());
+    load += values.JxW(q) * g(values.point(q)) * (penalty * phi - normal_derivatives);
+  }
 }
 
 }  // namespace
@@ -32,6 +55,7 @@ void UnfittedPoisson<Coords>::assemble(const PoissonData<dim>& data) {
   rhs_ = Eigen::VectorXd::Zero(domain_.n_dofs());
   assemble_cells(data.source);
   assemble_interface(data.interface_value);
+  assemble_boundary_dirichlet(data);
   assemble_boundary_flux(data);
   if (penalties_.ghost > 0.0) assemble_ghost_penalty();
   cut::pin_hidden_dofs(matrix_, rhs_, domain_, scalar_layout(domain_));
@@ -65,14 +89,27 @@ void UnfittedPoisson<Coords>::assemble_interface(const fem::ScalarField<dim>& in
     const double penalty = penalties_.nitsche / domain_.mesh().cell_diameter(cell);
     Eigen::Matrix<double, dim + 1, dim + 1> local = Eigen::Matrix<double, dim + 1, dim + 1>::Zero();
     Eigen::Matrix<double, dim + 1, 1> load = Eigen::Matrix<double, dim + 1, 1>::Zero();
-    for (int q = 0; q < values.n_points(); ++q) {
-      const Vector<dim> outward = -piece.normals[q];
-      const Eigen::Matrix<double, dim + 1, 1> normal_derivatives = values.gradients(q) * outward;
-      const auto& phi = values.values(q);
-      local += values.JxW(q) * (penalty * phi * phi.transpose() - phi * normal_derivatives.transpose() -
-                                normal_derivatives * phi.transpose());
-      load += values.JxW(q) * interface_value(values.point(q)) * (penalty * phi - normal_derivatives);
-    }
+    add_nitsche_terms(values, penalty, [&](int q) -> Vector<dim> { return -piece.normals[q]; }, interface_value, local,
+                      load);
+    assembler.add(domain_.cell_dofs(piece.active), local);
+    fem::add_local_vector(rhs_, domain_.cell_dofs(piece.active), load);
+  }
+}
+
+template <fem::CoordinateSystem Coords>
+void UnfittedPoisson<Coords>::assemble_boundary_dirichlet(const PoissonData<dim>& data) {
+  if (data.dirichlet_tags.empty()) return;
+  fem::CellValues<dim, 1, Coords> values(quadrature_.degree());
+  fem::MatrixAssembler assembler(matrix_);
+  for (const cut::BoundaryPiece<dim>& piece : quadrature_.boundary()) {
+    if (!is_dirichlet(data, piece.tag)) continue;
+    const Index cell = domain_.active_cell(piece.active).cell;
+    values.reinit(domain_.mesh(), cell, piece.rule);
+    // γ/h_K as on Σ_h; the parts of cut cells on Γ_D rely on the ghost penalty as there
+    const double penalty = penalties_.nitsche / domain_.mesh().cell_diameter(cell);
+    Eigen::Matrix<double, dim + 1, dim + 1> local = Eigen::Matrix<double, dim + 1, dim + 1>::Zero();
+    Eigen::Matrix<double, dim + 1, 1> load = Eigen::Matrix<double, dim + 1, 1>::Zero();
+    add_nitsche_terms(values, penalty, [&](int) { return piece.outward_normal; }, data.boundary_value, local, load);
     assembler.add(domain_.cell_dofs(piece.active), local);
     fem::add_local_vector(rhs_, domain_.cell_dofs(piece.active), load);
   }
@@ -83,6 +120,7 @@ void UnfittedPoisson<Coords>::assemble_boundary_flux(const PoissonData<dim>& dat
   if (!data.boundary_flux) return;
   fem::CellValues<dim, 1, Coords> values(quadrature_.degree());
   for (const cut::BoundaryPiece<dim>& piece : quadrature_.boundary()) {
+    if (is_dirichlet(data, piece.tag)) continue;
     values.reinit(domain_.mesh(), domain_.active_cell(piece.active).cell, piece.rule);
     Eigen::Matrix<double, dim + 1, 1> load = Eigen::Matrix<double, dim + 1, 1>::Zero();
     for (int q = 0; q < values.n_points(); ++q)

@@ -2,16 +2,18 @@
 /// The unfitted Poisson problem on a FluidDomain, the verification vehicle of the cut-FEM core:
 ///   -div grad u = f in Ω_h (the fluid part of the background mesh),
 ///   u = g on the interface Σ_h, imposed by Nitsche's method (the fluid side of thesis Eq. 3.36),
-///   grad u . n = q on the background boundary (zero where q is not given: natural, e.g. the axis
-///   r = 0 in axisymmetry),
-/// discretised with the XFEM P1 dofs of the domain. The bilinear form is
+///   u = g_D on the tagged parts Γ_D of the background boundary, by the same Nitsche terms,
+///   grad u . n = q on the rest of the background boundary (zero where q is not given: natural,
+///   e.g. the axis r = 0 in axisymmetry or a symmetry plane),
+/// discretised with the XFEM P1 dofs of the domain. With Σ = Σ_h ∪ Γ_D (and g = g_D on Γ_D) the
+/// bilinear form is
 ///   a(u, v) = (grad u, grad v)_Ω - (grad u . n, v)_Σ - (u, grad v . n)_Σ + γ/h_K (u, v)_Σ
 ///           + γ_g Σ_{F in F^g} h_F ([[grad u . n_F]], [[grad v . n_F]])_F,
 /// with n the normal out of Ω_h and the ghost penalty of thesis Eq. (3.33) on the facets of cut
-/// cells; the right-hand side (f, v)_Ω - (g, grad v . n)_Σ + γ/h_K (g, v)_Σ + (q, v)_∂Ω. The ghost
-/// penalty extends the coercivity of the cell terms from the uncut cells to every cut cell, so that
-/// the condition number does not depend on how the interface cuts the mesh. All integrals carry the
-/// coordinate weight of Coords (2 pi r in axisymmetry).
+/// cells; the right-hand side (f, v)_Ω - (g, grad v . n)_Σ + γ/h_K (g, v)_Σ + (q, v)_{∂Ω \ Γ_D}.
+/// The ghost penalty extends the coercivity of the cell terms from the uncut cells to every cut
+/// cell, so that the condition number does not depend on how the interface cuts the mesh. All
+/// integrals carry the coordinate weight of Coords (2 pi r in axisymmetry).
 ///
 /// Sample use:
 ///   UnfittedPoisson<fem::Cartesian<2>> poisson(domain, {.nitsche = 20.0, .ghost = 0.1});
@@ -26,6 +28,7 @@
 #include <Eigen/SparseCore>
 
 #include <functional>
+#include <vector>
 
 namespace wmbp::verification {
 
@@ -43,9 +46,12 @@ template <int dim>
 struct PoissonData {
   fem::ScalarField<dim> source;           ///< f [unit of u / m^2]
   fem::ScalarField<dim> interface_value;  ///< g on Σ_h [unit of u]
-  /// q(x, n) = grad u . n on the fluid part of the background boundary, n the outward normal
-  /// [unit of u / m]; empty: zero flux everywhere.
+  /// q(x, n) = grad u . n on the fluid part of the background boundary outside Γ_D, n the outward
+  /// normal [unit of u / m]; empty: zero flux everywhere.
   std::function<double(const Point<dim>&, const Vector<dim>&)> boundary_flux;
+  /// Facet tags of Γ_D, the background boundary parts with Dirichlet data; empty: none.
+  std::vector<int> dirichlet_tags;
+  fem::ScalarField<dim> boundary_value;  ///< g_D on Γ_D [unit of u]
 };
 
 template <fem::CoordinateSystem Coords>
@@ -70,6 +76,7 @@ class UnfittedPoisson {
  private:
   void assemble_cells(const fem::ScalarField<dim>& source);
   void assemble_interface(const fem::ScalarField<dim>& interface_value);
+  void assemble_boundary_dirichlet(const PoissonData<dim>& data);
   void assemble_boundary_flux(const PoissonData<dim>& data);
   void assemble_ghost_penalty();
 

@@ -15,6 +15,7 @@
 #include "verification/poiseuille_flowrate_case.hpp"
 #include "verification/poisson_unfitted_cases.hpp"
 #include "verification/probes_consistency_case.hpp"
+#include "verification/stokes_sector_case.hpp"
 #include "verification/stokes_sphere_case.hpp"
 #include "verification/sudden_expansion_case.hpp"
 #include "verification/thin_membrane_leak_case.hpp"
@@ -31,6 +32,9 @@ void register_verification_cases(verify::Registry& registry) {
                 [] { return poisson_unfitted_axisym(); }});
   registry.add({"poisson-unfitted-3d", "cut-FEM: unfitted Poisson in a sphere, L2/H1 convergence rates",
                 [] { return poisson_unfitted_3d(); }});
+  registry.add({"poisson-unfitted-sector",
+                "cut-FEM: unfitted Poisson in a 120-degree sector with symmetry planes, less a sphere across one, rates",
+                [] { return poisson_unfitted_sector(); }});
   registry.add({"cut-robustness", "cut-FEM: degenerate and random planar cuts, exact measures, bounded conditioning",
                 [] { return cut_robustness(); }});
   registry.add({"poiseuille-axisym", "cut-FEM flow: Hagen-Poiseuille with the pipe wall embedded, flow rate and rate",
@@ -98,6 +102,11 @@ void register_verification_cases(verify::Registry& registry) {
                 "flow probes: equal to the space's own cell values (whole, cut and split cells) on the six flow spaces "
                 "to 1e-12, exact on linear fields, points outside the fluid flagged",
                 [] { return probes_consistency(); }});
+  registry.add({"stokes-sector-vs-axisym",
+                "sector flow: 120-degree sector with weak symmetry planes against the axisymmetric solution, "
+                "Stokes flow past an embedded sphere, velocity L2 at rate 2, drag and flow rate x 3, u . n on the "
+                "cut planes",
+                [] { return stokes_sector_vs_axisym(); }});
 }
 
 }  // namespace wmbp::verification

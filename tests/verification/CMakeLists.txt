@@ -43,3 +43,7 @@ wmbp_add_test(verification_poiseuille_flowrate_full_test SOURCES poiseuille_flow
 wmbp_add_test(verification_probes_consistency_test SOURCES probes_consistency_test.cpp LIBS wmbp_verification_core)
 wmbp_add_test(verification_probes_consistency_full_test SOURCES probes_consistency_full_test.cpp
               LIBS wmbp_verification_core LABELS verification)
+# stokes-sector-vs-axisym (issue 7): quick version in CI, full one labelled `verification`.
+wmbp_add_test(verification_stokes_sector_test SOURCES stokes_sector_test.cpp LIBS wmbp_verification_core)
+wmbp_add_test(verification_stokes_sector_full_test SOURCES stokes_sector_full_test.cpp LIBS wmbp_verification_core
+              LABELS verification)

@@ -16,6 +16,8 @@ TEST(UnfittedPoissonVerification, AxisymmetricSphere) { expect_passed(poisson_un
 
 TEST(UnfittedPoissonVerification, Sphere) { expect_passed(poisson_unfitted_3d(Effort::full)); }
 
+TEST(UnfittedPoissonVerification, SectorWithSymmetryPlanes) { expect_passed(poisson_unfitted_sector(Effort::full)); }
+
 TEST(CutRobustnessVerification, DegenerateAndRandomPlanarCuts) { expect_passed(cut_robustness(Effort::full)); }
 
 TEST(PoiseuilleAxisymVerification, EmbeddedPipeWall) { expect_passed(poiseuille_axisym(Effort::full)); }

@@ -19,6 +19,10 @@ TEST(UnfittedPoissonQuick, AxisymmetricSphereConvergesAtP1Rates) {
 
 TEST(UnfittedPoissonQuick, SphereConvergesAtP1Rates) { expect_passed(poisson_unfitted_3d(Effort::quick)); }
 
+TEST(UnfittedPoissonQuick, SectorWithSymmetryPlanesConvergesAtP1Rates) {
+  expect_passed(poisson_unfitted_sector(Effort::quick));
+}
+
 TEST(CutRobustnessQuick, DegenerateAndRandomPlanarCuts) { expect_passed(cut_robustness(Effort::quick)); }
 
 TEST(PoiseuilleAxisymQuick, EmbeddedPipeWallFlowRateAndSecondOrder) {
