@@ -9,11 +9,15 @@ constexpr const char* model = "axisym";
 
 }  // namespace
 
-void declare_axisym_keys(config::Schema& schema) {
+void declare_design_key(config::Schema& schema, std::string_view pump_model) {
   // No default design: an empty value is reported by design_of(), so that a case naming only the
   // model still loads (and `wmbp check` can say what is missing).
-  schema.add(model, {.path = "design", .type = config::ValueType::file, .default_value = std::string(),
-                     .doc = "pump design file (data/designs/*.yaml), relative to the case file"});
+  schema.add(pump_model, {.path = "design", .type = config::ValueType::file, .default_value = std::string(),
+                          .doc = "pump design file (data/designs/*.yaml), relative to the case file"});
+}
+
+void declare_axisym_keys(config::Schema& schema) {
+  declare_design_key(schema, model);
   schema.add(model, config::real("mesh.refinement", "", 1.0, 1.0, config::Range::at_least(0.25),
                                  "divides every element size of the background and membrane meshes (2: about 4x the cells)"));
   const BackgroundMeshSize background;

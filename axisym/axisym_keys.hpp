@@ -12,8 +12,10 @@
 
 namespace wmbp::axisym {
 
-/// Declares the axisym keys in the case schema.
+/// Declares the axisym keys in the case schema: the design and the 2D mesh sizes.
 void declare_axisym_keys(config::Schema& schema);
+/// Declares the `design` key for a pump model (axisym, sector3d).
+void declare_design_key(config::Schema& schema, std::string_view model);
 
 /// The design a case names; throws InputError at the case's `design` key when none is given, and
 /// the design file's own InputError when it is bad.

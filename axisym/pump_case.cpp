@@ -15,12 +15,10 @@ using config::Range;
 using config::real;
 using config::ValueType;
 
-constexpr const char* model = "axisym";
-
 }  // namespace
 
-void declare_pump_keys(config::Schema& schema) {
-  const auto add = [&schema](config::KeySpec spec) { schema.add(model, std::move(spec)); };
+void declare_pump_keys(config::Schema& schema, std::string_view model) {
+  const auto add = [&schema, model](config::KeySpec spec) { schema.add(model, std::move(spec)); };
   const structure::ElasticMaterial membrane = structure::ElasticMaterial::membrane();
   const PumpNumerics numerics;
 

@@ -1,6 +1,6 @@
 #pragma once
-/// The axisymmetric pump case (`model: axisym`): what a case file sets beyond the design and the
-/// mesh, with the defaults of the thesis's flat-design test (§4.2, wmbp-data.yaml), so that a case
+/// The pump case (`model: axisym`, and `sector3d`, which reads the same keys): what a case file sets
+/// beyond the design and the mesh, with the defaults of the thesis's flat-design test (§4.2, wmbp-data.yaml), so that a case
 /// with only a design and an operating point runs. SI units inside.
 #include "config/case.hpp"
 #include "config/schema.hpp"
@@ -55,8 +55,9 @@ struct PumpCase {
   double time_step_s() const { return operating_point.period_s() / numerics.steps_per_period; }
 };
 
-/// Declares the keys of `model: axisym` beyond the design and mesh keys.
-void declare_pump_keys(config::Schema& schema);
+/// Declares the keys of a pump model (axisym, sector3d) beyond the design and mesh keys: the
+/// operating point, the blood, the membrane, the scene, contact, numerics and outputs.
+void declare_pump_keys(config::Schema& schema, std::string_view model);
 /// The pump case of a validated case file. Throws InputError for values that are valid alone but
 /// not together.
 PumpCase pump_case_from(const config::Case& input);

@@ -53,11 +53,16 @@ pump::PumpSample sample_of(const json& j) {
           .contact_area_m2 = v[10]};
 }
 
-json blood_damage_json(const pump::BloodDamageSample<2>& s) {
+/// The flow's statistics as numbers: volume, max sigma, where (dim coordinates), mean sigma, max
+/// and mean shear rate.
+template <int dim>
+json blood_damage_json(const pump::BloodDamageSample<dim>& s) {
   const auto& f = s.flow;
+  json flow{f.volume, f.max_sigma_Pa};
+  for (int i = 0; i < dim; ++i) flow.push_back(f.max_sigma_at[i]);
+  flow.insert(flow.end(), {f.mean_sigma_Pa, f.max_shear_rate_per_s, f.mean_shear_rate_per_s});
   return {{"time_s", s.time_s},
-          {"flow", {f.volume, f.max_sigma_Pa, f.max_sigma_at[0], f.max_sigma_at[1], f.mean_sigma_Pa,
-                    f.max_shear_rate_per_s, f.mean_shear_rate_per_s}},
+          {"flow", std::move(flow)},
           {"fraction_below", f.fraction_below},
           {"fraction_above", f.fraction_above},
           {"walls", {s.walls.area, s.walls.max_Pa, s.walls.mean_Pa}},
@@ -66,16 +71,20 @@ json blood_damage_json(const pump::BloodDamageSample<2>& s) {
           {"outlet_hemolysis_index", s.outlet_hemolysis_index_percent}};
 }
 
-pump::BloodDamageSample<2> blood_damage_of(const json& j) {
+template <int dim>
+pump::BloodDamageSample<dim> blood_damage_of(const json& j) {
   const auto f = j.at("flow").get<std::vector<double>>();
   const auto w = j.at("walls").get<std::vector<double>>();
   const auto vm = j.at("von_mises").get<std::vector<double>>();
-  if (f.size() != 7 || w.size() != 3 || vm.size() != 2) throw std::invalid_argument("a blood-damage sample is incomplete");
+  if (f.size() != 5 + dim || w.size() != 3 || vm.size() != 2)
+    throw std::invalid_argument("a blood-damage sample is incomplete");
+  Point<dim> max_sigma_at;
+  for (int i = 0; i < dim; ++i) max_sigma_at[i] = f[2 + i];
   // outlet_hemolysis_index: absent from the checkpoints of earlier builds, which had no index
   return {.time_s = j.at("time_s").get<double>(),
           .outlet_hemolysis_index_percent = j.value("outlet_hemolysis_index", 0.0),
-          .flow = {.volume = f[0], .max_sigma_Pa = f[1], .max_sigma_at = Point<2>(f[2], f[3]), .mean_sigma_Pa = f[4],
-                   .max_shear_rate_per_s = f[5], .mean_shear_rate_per_s = f[6],
+          .flow = {.volume = f[0], .max_sigma_Pa = f[1], .max_sigma_at = max_sigma_at, .mean_sigma_Pa = f[2 + dim],
+                   .max_shear_rate_per_s = f[3 + dim], .mean_shear_rate_per_s = f[4 + dim],
                    .fraction_below = j.at("fraction_below").get<std::vector<double>>(),
                    .fraction_above = j.at("fraction_above").get<std::vector<double>>()},
           .walls = {.area = w[0], .max_Pa = w[1], .mean_Pa = w[2],
@@ -136,32 +145,39 @@ json StepTimes::to_json() const {
           {"flow_assembly", flow_assembly}, {"coupling", coupling}, {"solve", solve}};
 }
 
-void write_checkpoint(const std::filesystem::path& directory, const config::Case& input, const RunProgress& progress,
-                      const PumpLevel& level) {
+template <int dim>
+void write_checkpoint(const std::filesystem::path& directory, const config::Case& input,
+                      const RunProgress<dim>& progress, const PumpLevel& level) {
   json samples = json::array(), envelope = json::array();
   for (const auto& s : progress.samples) samples.push_back(sample_json(s));
   json blood_damage = json::array();
   for (const auto& s : progress.blood_damage) blood_damage.push_back(blood_damage_json(s));
   for (const auto& r : progress.envelope_records) envelope.push_back(r);
-  const json checkpoint{{"format_version", checkpoint_format_version},
-                        {"case", input.name()},
-                        // The folder's case.used.yaml identifies the case. Its own text, not the case
-                        // written anew: a resumed run reads its case from that file, which names
-                        // every key's origin "case file", and its checkpoints must resume again.
-                        {"case_used", file_text(directory / "case.used.yaml")},
-                        {"step", progress.step},
-                        {"samples", std::move(samples)},
-                        {"blood_damage", std::move(blood_damage)},
-                        {"envelope_records", std::move(envelope)},
-                        {"step_times_s", progress.times.to_json()},
-                        {"linear_solves", progress.solves.total},
-                        {"most_linear_solves_in_a_step", progress.solves.most_in_a_step},
-                        {"picard_fallback_steps", progress.solves.picard_fallback_steps},
-                        {"unknowns", progress.unknowns},
-                        {"wall_s", progress.wall_s},
-                        {"checkpoint_every_steps", progress.checkpoint_every_steps},
-                        {"solver", level_json(level.solver)},
-                        {"hemolysis", vector_json(level.hemolysis)}};
+  json checkpoint{{"format_version", checkpoint_format_version},
+                  {"case", input.name()},
+                  // The folder's case.used.yaml identifies the case. Its own text, not the case
+                  // written anew: a resumed run reads its case from that file, which names
+                  // every key's origin "case file", and its checkpoints must resume again.
+                  {"case_used", file_text(directory / "case.used.yaml")},
+                  {"step", progress.step},
+                  {"samples", std::move(samples)},
+                  {"blood_damage", std::move(blood_damage)},
+                  {"envelope_records", std::move(envelope)},
+                  {"step_times_s", progress.times.to_json()},
+                  {"linear_solves", progress.solves.total},
+                  {"most_linear_solves_in_a_step", progress.solves.most_in_a_step},
+                  {"picard_fallback_steps", progress.solves.picard_fallback_steps},
+                  {"unknowns", progress.unknowns},
+                  {"wall_s", progress.wall_s},
+                  {"checkpoint_every_steps", progress.checkpoint_every_steps},
+                  {"solver", level_json(level.solver)},
+                  {"hemolysis", vector_json(level.hemolysis)}};
+  // Only runs with the iterative solver count GMRES iterations: a direct run's checkpoint stays as
+  // it was before they were counted.
+  if (progress.solves.gmres_iterations > 0) {
+    checkpoint["gmres_iterations"] = progress.solves.gmres_iterations;
+    checkpoint["most_gmres_iterations_in_a_step"] = progress.solves.most_gmres_iterations_in_a_step;
+  }
   const std::vector<std::uint8_t> bytes = json::to_cbor(checkpoint);
   const std::filesystem::path file = directory / checkpoint_file_name, temporary = directory / "checkpoint.cbor.tmp";
   {
@@ -172,8 +188,8 @@ void write_checkpoint(const std::filesystem::path& directory, const config::Case
   std::filesystem::rename(temporary, file);
 }
 
-std::pair<RunProgress, PumpLevel> read_checkpoint(const std::filesystem::path& directory,
-                                                           const config::Case& input) {
+template <int dim>
+std::pair<RunProgress<dim>, PumpLevel> read_checkpoint(const std::filesystem::path& directory, const config::Case& input) {
   const std::filesystem::path file = directory / checkpoint_file_name;
   const auto bad = [&](const std::string& problem) {
     return InputError({file.string(), 0}, "--resume", problem, "the checkpoint.cbor a `wmbp run` of this folder wrote");
@@ -189,10 +205,10 @@ std::pair<RunProgress, PumpLevel> read_checkpoint(const std::filesystem::path& d
     if (checkpoint.at("case") != input.name() || checkpoint.at("case_used") != file_text(directory / "case.used.yaml"))
       throw bad(fmt::format("the checkpoint is of case '{}' with other settings than {}",
                             checkpoint.at("case").get<std::string>(), (directory / "case.used.yaml").string()));
-    RunProgress progress;
+    RunProgress<dim> progress;
     progress.step = checkpoint.at("step").get<int>();
     for (const json& s : checkpoint.at("samples")) progress.samples.push_back(sample_of(s));
-    for (const json& s : checkpoint.at("blood_damage")) progress.blood_damage.push_back(blood_damage_of(s));
+    for (const json& s : checkpoint.at("blood_damage")) progress.blood_damage.push_back(blood_damage_of<dim>(s));
     progress.envelope_records = checkpoint.at("envelope_records").get<std::vector<std::vector<double>>>();
     const json& times = checkpoint.at("step_times_s");
     progress.times = {times.at("geometry").get<double>(),      times.at("cutting").get<double>(),
@@ -201,7 +217,9 @@ std::pair<RunProgress, PumpLevel> read_checkpoint(const std::filesystem::path& d
     // picard_fallback_steps: absent from the checkpoints of earlier builds, which had no fallback
     progress.solves = {checkpoint.at("linear_solves").get<long>(),
                        checkpoint.at("most_linear_solves_in_a_step").get<int>(),
-                       checkpoint.value("picard_fallback_steps", 0)};
+                       checkpoint.value("picard_fallback_steps", 0),
+                       checkpoint.value("gmres_iterations", 0L),
+                       checkpoint.value("most_gmres_iterations_in_a_step", 0)};
     progress.unknowns = checkpoint.at("unknowns").get<mesh::Index>();
     progress.wall_s = checkpoint.at("wall_s").get<double>();
     // absent from the checkpoints of earlier builds, which kept no interval
@@ -219,5 +237,12 @@ std::pair<RunProgress, PumpLevel> read_checkpoint(const std::filesystem::path& d
     throw bad(fmt::format("corrupt checkpoint ({})", e.what()));
   }
 }
+
+template void write_checkpoint<2>(const std::filesystem::path&, const config::Case&, const RunProgress<2>&,
+                                  const PumpLevel&);
+template void write_checkpoint<3>(const std::filesystem::path&, const config::Case&, const RunProgress<3>&,
+                                  const PumpLevel&);
+template std::pair<RunProgress<2>, PumpLevel> read_checkpoint<2>(const std::filesystem::path&, const config::Case&);
+template std::pair<RunProgress<3>, PumpLevel> read_checkpoint<3>(const std::filesystem::path&, const config::Case&);
 
 }  // namespace wmbp::axisym

@@ -1,8 +1,8 @@
 #pragma once
-/// The checkpoint of an axisymmetric pump run (`wmbp run --checkpoint-every N`, `--resume OUTDIR`,
-/// Ctrl-C): OUTDIR/checkpoint.cbor holds the pump's time level (PumpLevel: the solver's and the
-/// hemolysis index) and the run's progress, so that a resumed run repeats the uninterrupted one
-/// exactly. CBOR keeps doubles
+/// The checkpoint of a pump run of any fidelity (pump_run_driver.hpp: `wmbp run --checkpoint-every N`,
+/// `--resume OUTDIR`, Ctrl-C): OUTDIR/checkpoint.cbor holds the pump's time level (PumpLevel: the
+/// solver's and the hemolysis index, which a 3D scene leaves empty) and the run's progress, so that
+/// a resumed run repeats the uninterrupted one exactly. CBOR keeps doubles
 /// bit for bit; the file is written to checkpoint.cbor.tmp and renamed, so an interruption while
 /// writing keeps the last complete one.
 #include "axisym/axisymmetric_pump.hpp"
@@ -37,23 +37,29 @@ struct StepTimes {
 };
 
 /// The linear systems the steps solved: one each, more with implicit convection (its iterations),
-/// and the steps whose Newton iterations diverged and were iterated again with Picard's.
+/// and the steps whose Newton iterations diverged and were iterated again with Picard's; the
+/// GMRES iterations of the iterative monolithic solver (none with the direct one).
 struct LinearSolveCount {
   long total = 0;
   int most_in_a_step = 0;
   int picard_fallback_steps = 0;
+  long gmres_iterations = 0;
+  int most_gmres_iterations_in_a_step = 0;
   void add(const fsi::FsiStepDiagnostics& d) {
     total += d.flow.nonlinear_iterations;
     most_in_a_step = std::max(most_in_a_step, d.flow.nonlinear_iterations);
     if (d.flow.picard_fallback) ++picard_fallback_steps;
+    gmres_iterations += d.gmres_iterations;
+    most_gmres_iterations_in_a_step = std::max(most_gmres_iterations_in_a_step, d.gmres_iterations);
   }
 };
 
 /// Where a run stands after a step, beside the solver's own state.
+template <int dim>
 struct RunProgress {
   int step = 0;
   std::vector<pump::PumpSample> samples;  ///< every time level so far, the first at t = 0
-  std::vector<pump::BloodDamageSample<2>> blood_damage;  ///< of the same time levels
+  std::vector<pump::BloodDamageSample<dim>> blood_damage;  ///< of the same time levels
   std::vector<std::vector<double>> envelope_records;  ///< of the envelope window, empty before it
   StepTimes times;
   LinearSolveCount solves;
@@ -63,13 +69,14 @@ struct RunProgress {
 };
 
 /// Writes OUTDIR/checkpoint.cbor of `input` atomically.
-void write_checkpoint(const std::filesystem::path& directory, const config::Case& input, const RunProgress& progress,
-                      const PumpLevel& level);
+template <int dim>
+void write_checkpoint(const std::filesystem::path& directory, const config::Case& input,
+                      const RunProgress<dim>& progress, const PumpLevel& level);
 
 /// Reads OUTDIR/checkpoint.cbor of `input` (read from OUTDIR/case.used.yaml); InputError naming the
 /// file if it is missing, corrupt, of another format version or of a case.used.yaml other than
 /// the one in OUTDIR now (edited after the checkpoint: the run would not be the same).
-std::pair<RunProgress, PumpLevel> read_checkpoint(const std::filesystem::path& directory,
-                                                           const config::Case& input);
+template <int dim>
+std::pair<RunProgress<dim>, PumpLevel> read_checkpoint(const std::filesystem::path& directory, const config::Case& input);
 
 }  // namespace wmbp::axisym

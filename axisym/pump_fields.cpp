@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <array>
 #include <chrono>
 #include <stdexcept>
 #include <unordered_map>
@@ -15,15 +16,18 @@ constexpr const char* part_names[] = {"fluid", "membrane"};
 /// fields/fluid_000042.vtu: relative to the collection's folder.
 std::string level_file(int part, int step) { return fmt::format("fields/{}_{:06d}.vtu", part_names[part], step); }
 
-void append_point(std::vector<double>& points, const Point<2>& x) { points.insert(points.end(), {x[0], x[1], 0.0}); }
+/// x, y and z (0 in 2D) of a point.
+template <int dim>
+void append_point(std::vector<double>& points, const Point<dim>& x) {
+  for (int i = 0; i < 3; ++i) points.push_back(i < dim ? x[i] : 0.0);
+}
 
-/// (a, b, 0) per point: a 2D vector as the 3-component vector ParaView's filters take.
-std::vector<double> planar_vectors(const Eigen::VectorXd& a, const Eigen::VectorXd& b, std::size_t n_points) {
+/// The components' values as the 3-component vectors ParaView's filters take ((a, b, 0) in 2D), on
+/// the first points; zeros on the others.
+std::vector<double> point_vectors(std::span<const Eigen::VectorXd> components, std::size_t n_points) {
   std::vector<double> vectors(3 * n_points, 0.0);
-  for (Eigen::Index i = 0; i < a.size(); ++i) {
-    vectors[3 * i] = a[i];
-    vectors[3 * i + 1] = b[i];
-  }
+  for (std::size_t c = 0; c < components.size(); ++c)
+    for (Eigen::Index i = 0; i < components[c].size(); ++i) vectors[3 * i + c] = components[c][i];
   return vectors;
 }
 
@@ -44,12 +48,13 @@ std::vector<io::PvdEntry> written_levels(const std::filesystem::path& directory,
 
 }  // namespace
 
-io::SimplexGrid fluid_grid(const physics::CutUnsteadyFlowSolver<2, fem::Axisymmetric>& flow) {
-  const cut::FluidDomain<2>& domain = flow.domain();
-  const mesh::SimplexMesh<2>& background = domain.mesh();
+template <int dim, class Coords>
+io::SimplexGrid fluid_grid(const physics::CutUnsteadyFlowSolver<dim, Coords>& flow) {
+  const cut::FluidDomain<dim>& domain = flow.domain();
+  const mesh::SimplexMesh<dim>& background = domain.mesh();
   std::vector<double> points;
   points.reserve(3 * std::size_t(domain.n_dofs()));
-  for (mesh::Index dof = 0; dof < domain.n_dofs(); ++dof) append_point(points, domain.dof_point(dof));
+  for (mesh::Index dof = 0; dof < domain.n_dofs(); ++dof) append_point<dim>(points, domain.dof_point(dof));
   std::vector<std::int32_t> cells;
   std::vector<double> fluid, cut;
   for (cut::ActiveIndex a = 0; a < domain.n_active(); ++a) {
@@ -68,17 +73,19 @@ io::SimplexGrid fluid_grid(const physics::CutUnsteadyFlowSolver<2, fem::Axisymme
         continue;
       }
       const auto [entry, added] = zero_point.try_emplace(v, std::int32_t(points.size() / 3));
-      if (added) append_point(points, background.vertex(v));
+      if (added) append_point<dim>(points, background.vertex(v));
       cells.push_back(entry->second);
     }
     fluid.push_back(0.0);
     cut.push_back(0.0);
   }
   const std::size_t n_points = points.size() / 3;
-  io::SimplexGrid grid(2, std::move(points), std::move(cells));
-  grid.add_point_data("velocity_m_s", 3, planar_vectors(flow.component(0), flow.component(1), n_points));
+  io::SimplexGrid grid(dim, std::move(points), std::move(cells));
+  std::array<Eigen::VectorXd, dim> velocity;
+  for (int c = 0; c < dim; ++c) velocity[c] = flow.component(c);
+  grid.add_point_data("velocity_m_s", 3, point_vectors(velocity, n_points));
   std::vector<double> pressure(n_points, 0.0);
-  const Eigen::VectorXd p = flow.component(2);
+  const Eigen::VectorXd p = flow.component(dim);
   std::copy(p.begin(), p.end(), pressure.begin());
   grid.add_point_data("pressure_Pa", 1, std::move(pressure));
   grid.add_cell_data("fluid", 1, std::move(fluid));
@@ -86,26 +93,32 @@ io::SimplexGrid fluid_grid(const physics::CutUnsteadyFlowSolver<2, fem::Axisymme
   return grid;
 }
 
-io::SimplexGrid membrane_grid(const structure::ElasticStructure<2, fem::Axisymmetric>& membrane,
+template <int dim, class Coords>
+io::SimplexGrid membrane_grid(const structure::ElasticStructure<dim, Coords>& membrane,
                               const Eigen::VectorXd& displacement) {
-  const mesh::SimplexMesh<2>& mesh = membrane.dofs().mesh();
+  const mesh::SimplexMesh<dim>& mesh = membrane.dofs().mesh();
   std::vector<double> points;
   points.reserve(3 * std::size_t(mesh.n_vertices()));
-  for (const Point<2>& x : mesh.vertices()) append_point(points, x);
+  for (const Point<dim>& x : mesh.vertices()) append_point<dim>(points, x);
   std::vector<std::int32_t> cells;
-  cells.reserve(3 * std::size_t(mesh.n_cells()));
+  cells.reserve((dim + 1) * std::size_t(mesh.n_cells()));
   for (const auto& cell : mesh.cells()) cells.insert(cells.end(), cell.begin(), cell.end());
-  io::SimplexGrid grid(2, std::move(points), std::move(cells));
+  io::SimplexGrid grid(dim, std::move(points), std::move(cells));
   // The scalar dof of vertex v is v (fem::DofMap), so the vertex values are the first
   // n_vertices entries of each component block.
   const fem::BlockLayout layout = structure::displacement_layout(membrane.dofs());
   const mesh::Index n = mesh.n_vertices();
-  grid.add_point_data("displacement_m", 3,
-                      planar_vectors(displacement.segment(layout.global(0, 0), n),
-                                     displacement.segment(layout.global(1, 0), n), std::size_t(n)));
+  std::array<Eigen::VectorXd, dim> vertex_displacement;
+  for (int c = 0; c < dim; ++c) vertex_displacement[c] = displacement.segment(layout.global(c, 0), n);
+  grid.add_point_data("displacement_m", 3, point_vectors(vertex_displacement, std::size_t(n)));
   grid.add_cell_data("von_mises_Pa", 1, membrane.cell_von_mises(displacement));
   return grid;
 }
+
+template io::SimplexGrid fluid_grid(const physics::CutUnsteadyFlowSolver<2, fem::Axisymmetric>&);
+template io::SimplexGrid fluid_grid(const physics::CutUnsteadyFlowSolver<3, fem::Cartesian<3>>&);
+template io::SimplexGrid membrane_grid(const structure::ElasticStructure<2, fem::Axisymmetric>&, const Eigen::VectorXd&);
+template io::SimplexGrid membrane_grid(const structure::ElasticStructure<3, fem::Cartesian<3>>&, const Eigen::VectorXd&);
 
 PumpFieldOutput::PumpFieldOutput(const std::filesystem::path& directory, FieldLevels levels,
                                  std::span<const pump::PumpSample> samples_so_far)
@@ -116,13 +129,10 @@ PumpFieldOutput::PumpFieldOutput(const std::filesystem::path& directory, FieldLe
   collection_.write();
 }
 
-void PumpFieldOutput::write(int step, const AxisymmetricPump& pump) {
-  if (!levels_.includes(step)) return;
-  const auto start = std::chrono::steady_clock::now();
-  const double time = pump.time();
-  io::write_vtu(fluid_grid(pump.solver().flow()), directory_ / level_file(fluid_part, step));
-  io::write_vtu(membrane_grid(pump.membrane(), pump.solver().structure_state().displacement),
-                directory_ / level_file(membrane_part, step));
+void PumpFieldOutput::write_level(int step, double time, const io::SimplexGrid& fluid, const io::SimplexGrid& membrane,
+                                  std::chrono::steady_clock::time_point start) {
+  io::write_vtu(fluid, directory_ / level_file(fluid_part, step));
+  io::write_vtu(membrane, directory_ / level_file(membrane_part, step));
   // The collection names a level only once both its files are complete.
   collection_.add({{time, fluid_part, level_file(fluid_part, step), part_names[fluid_part]},
                    {time, membrane_part, level_file(membrane_part, step), part_names[membrane_part]}});

@@ -1,7 +1,8 @@
 #pragma once
 /// `wmbp run` for `model: axisym`: one operating point of the axisymmetric pump, from the case file
 /// to OUTDIR/{summary.json, timeseries.csv, envelope.csv, case.used.yaml, plots/, report.html} and the
-/// fields for ParaView, OUTDIR/fields.pvd with fields/*.vtu (pump_fields.hpp).
+/// fields for ParaView, OUTDIR/fields.pvd with fields/*.vtu (pump_fields.hpp). The driver is
+/// pump_run_driver.hpp, which runs the 3D sector (sector3d/sector_run.hpp) the same way.
 ///
 /// Checkpoints: the state of the run (solver, samples, envelope window, timings) goes to
 /// OUTDIR/checkpoint.cbor every Checkpointing::every_steps steps and when the run is interrupted
@@ -20,6 +21,7 @@
 
 namespace wmbp::axisym {
 
+/// The checkpoints of a pump run, of every fidelity.
 struct Checkpointing {
   /// A checkpoint after every this many steps; 0: only when the run is interrupted; empty: a
   /// resumed run keeps the interval of the run it resumes (a new run: 0).

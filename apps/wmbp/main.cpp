@@ -9,6 +9,7 @@
 ///   wmbp schema --model lumped
 ///   wmbp mesh data/cases/pump/flat-default.yaml -o results/flat-mesh
 ///   wmbp run data/cases/pump/flat-default.yaml --checkpoint-every 50 -o results/flat; wmbp run --resume results/flat
+///   wmbp run data/cases/pump/flat-sector.yaml -o results/flat-sector        (the 120-degree 3D sector)
 ///   wmbp sweep data/cases/pump/flat-default.yaml --vary operating_point.H_mmHg=50,55,60 -o results/flat-hq
 ///
 /// Exit codes: 0 ok, 1 internal error, 2 bad input, 3 numerical failure, 4 verification failed,
@@ -21,7 +22,6 @@
 #include <fmt/format.h>
 
 #include "axisym/mesh_files.hpp"
-#include "axisym/pump_run.hpp"
 #include "config/case.hpp"
 #include "config/common_keys.hpp"
 #include "core/errors.hpp"
@@ -46,6 +46,15 @@ struct Options {
   int jobs = std::max(1u, std::thread::hardware_concurrency());
 };
 
+/// The run with checkpoints of the case's model; InputError at `where`, `option` if it has none.
+const auto& run_with_checkpoints(const config::Case& input, const InputLocation& where, const std::string& option) {
+  const app::Model& model = app::model_for(input);
+  if (!model.run_with_checkpoints)
+    throw InputError(where, option, fmt::format("model {} has no checkpoints", input.model()),
+                     app::models_with_checkpoints());
+  return model.run_with_checkpoints;
+}
+
 /// `wmbp run --resume OUTDIR`: the case of OUTDIR/case.used.yaml from OUTDIR/checkpoint.cbor.
 int resume(const Options& options) {
   if (!options.overrides.empty() || !options.output.empty())
@@ -55,11 +64,10 @@ int resume(const Options& options) {
   if (!std::filesystem::is_regular_file(used))
     throw InputError({used.string(), 0}, "--resume", "no case.used.yaml: not the output folder of a `wmbp run`");
   const config::Case input = config::load_case(app::case_schema(), used);
-  if (input.model() != "axisym")
-    throw InputError({used.string(), 0}, "--resume", fmt::format("model {} has no checkpoints", input.model()), "axisym");
   const std::optional<int> every_steps =
       options.checkpoint_every_given ? std::optional(options.checkpoint_every) : std::nullopt;
-  return axisym::run_pump(input, folder, {.every_steps = every_steps, .resume = true});
+  return run_with_checkpoints(input, {used.string(), 0}, "--resume")(input, folder,
+                                                                       {.every_steps = every_steps, .resume = true});
 }
 
 int run(const Options& options) {
@@ -72,10 +80,8 @@ int run(const Options& options) {
   const std::filesystem::path output =
       options.output.empty() ? std::filesystem::path("results") / input.name() : std::filesystem::path(options.output);
   if (options.checkpoint_every == 0) return model.run(input, output);
-  if (input.model() != "axisym")
-    throw InputError({"command line", 0}, "--checkpoint-every", fmt::format("model {} has no checkpoints", input.model()),
-                     "axisym");
-  return axisym::run_pump(input, output, {.every_steps = options.checkpoint_every});
+  return run_with_checkpoints(input, {"command line", 0}, "--checkpoint-every")(
+      input, output, {.every_steps = options.checkpoint_every});
 }
 
 int check(const Options& options) {
@@ -161,10 +167,10 @@ int main(int argc, char** argv) {
   }
   run_command->add_option("-o,--output", options.output, "output folder (default: results/<case name>)");
   CLI::Option* checkpoint_option = run_command->add_option("--checkpoint-every", options.checkpoint_every,
-                          "axisym: save the run's state to OUTDIR/checkpoint.cbor every N steps (default 0: only when "
-                          "interrupted by Ctrl-C/SIGTERM; --resume: that of the resumed run)")
+                          "axisym, sector3d: save the run's state to OUTDIR/checkpoint.cbor every N steps (default 0: "
+                          "only when interrupted by Ctrl-C/SIGTERM; --resume: that of the resumed run)")
       ->check(CLI::Range(0, 1000000));
-  run_command->add_option("--resume", options.resume, "go on from the checkpoint of an interrupted run in OUTDIR (axisym)");
+  run_command->add_option("--resume", options.resume, "go on from the checkpoint of an interrupted run in OUTDIR (axisym, sector3d)");
 
   CLI::App* mesh_command = cli.add_subcommand("mesh", "write the meshes and a picture of an axisym case's pump design");
   mesh_command->add_option("case", options.case_file, "case file (YAML, model: axisym)")->required();

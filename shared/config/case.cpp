@@ -132,7 +132,7 @@ const RawValue* find_raw(const std::vector<std::pair<std::string, RawValue>>& va
 
 std::string determine_model(const Schema& schema, const YamlInput& input,
                             const std::vector<std::pair<std::string, RawValue>>& overrides) {
-  const KeySpec* spec = schema.find("model");
+  const KeySpec* spec = schema.find("model", "");
   RawValue raw;
   if (const auto* from_override = find_raw(overrides, "model")) {
     raw = *from_override;
@@ -179,7 +179,7 @@ Case read_case(const Schema& schema, const YamlInput& input, const std::vector<s
   const auto file_values = CaseFileReader(schema, input, model).read();
   std::map<std::string, Setting, std::less<>> settings;
   const auto set_from = [&](const std::string& path, const RawValue& raw) {
-    settings[path] = Setting{parse_value(*schema.find(path), raw), raw.origin, raw.where};
+    settings[path] = Setting{parse_value(*schema.find(path, model), raw), raw.origin, raw.where};
   };
 
   for (const KeySpec* spec : schema.keys_of(model))
@@ -258,7 +258,7 @@ const Setting& Case::setting(std::string_view path) const {
 bool Case::flag(std::string_view path) const { return std::get<bool>(setting(path).value); }
 long long Case::integer(std::string_view path) const { return std::get<long long>(setting(path).value); }
 double Case::real(std::string_view path) const { return std::get<double>(setting(path).value); }
-double Case::si(std::string_view path) const { return real(path) * schema_->find(path)->si_factor; }
+double Case::si(std::string_view path) const { return real(path) * schema_->find(path, model())->si_factor; }
 const std::string& Case::text(std::string_view path) const { return std::get<std::string>(setting(path).value); }
 std::filesystem::path Case::path(std::string_view path) const { return text(path); }
 const InputLocation& Case::where(std::string_view path) const { return setting(path).where; }

@@ -50,13 +50,15 @@ bool same_spec(const KeySpec& a, const KeySpec& b) {
 void Schema::add(std::string_view model, KeySpec spec) {
   const std::string model_name(model);
   for (auto& entry : entries_) {
-    if (entry.spec.path != spec.path) continue;
-    if (!same_spec(entry.spec, spec))
-      throw std::logic_error("schema key '" + spec.path + "' declared twice with different specs");
+    if (entry.spec.path != spec.path || !same_spec(entry.spec, spec)) continue;
     if (std::find(entry.models.begin(), entry.models.end(), model_name) == entry.models.end())
       entry.models.push_back(model_name);
     return;
   }
+  // Another spec of the path: only for models that do not read the path yet.
+  for (const auto& entry : entries_)
+    if (entry.spec.path == spec.path && (model_name.empty() || entry.read_by(model_name)))
+      throw std::logic_error("schema key '" + spec.path + "' declared twice with different specs");
   entries_.push_back({std::move(spec), {model_name}});
 }
 
@@ -68,25 +70,22 @@ void Schema::add_preset_key(std::string_view model, KeySpec spec, std::vector<Pr
   add(model, std::move(spec));
 }
 
-const KeySpec* Schema::find(std::string_view path) const {
+bool Schema::Entry::read_by(std::string_view model) const {
+  return std::any_of(models.begin(), models.end(), [&](const std::string& m) { return m.empty() || m == model; });
+}
+
+const KeySpec* Schema::find(std::string_view path, std::string_view model) const {
   for (const auto& entry : entries_)
-    if (entry.spec.path == path) return &entry.spec;
+    if (entry.spec.path == path && entry.read_by(model)) return &entry.spec;
   return nullptr;
 }
 
-bool Schema::used_by(std::string_view path, std::string_view model) const {
-  for (const auto& entry : entries_) {
-    if (entry.spec.path != path) continue;
-    return std::any_of(entry.models.begin(), entry.models.end(),
-                       [&](const std::string& m) { return m.empty() || m == model; });
-  }
-  return false;
-}
+bool Schema::used_by(std::string_view path, std::string_view model) const { return find(path, model) != nullptr; }
 
 std::vector<const KeySpec*> Schema::keys_of(std::string_view model) const {
   std::vector<const KeySpec*> keys;
   for (const auto& entry : entries_)
-    if (used_by(entry.spec.path, model)) keys.push_back(&entry.spec);
+    if (entry.read_by(model)) keys.push_back(&entry.spec);
   return keys;
 }
 

@@ -59,13 +59,16 @@ struct Preset {
 class Schema {
  public:
   /// Declares a key read by `model` ("" = every model). A key may be declared by several models
-  /// with the same spec; declaring it with a different spec is a programming error.
+  /// with the same spec, or with a spec of their own (default, range, doc: e.g. a mesh size of 2D
+  /// and of 3D); declaring a key twice for one model with different specs, or a common key again
+  /// with another spec, is a programming error.
   void add(std::string_view model, KeySpec spec);
 
   /// Declares a choice key whose choices are presets supplying values of other keys.
   void add_preset_key(std::string_view model, KeySpec spec, std::vector<Preset> presets);
 
-  const KeySpec* find(std::string_view path) const;
+  /// The spec of `path` that `model` reads (a common key: any model), or nullptr.
+  const KeySpec* find(std::string_view path, std::string_view model) const;
   /// Whether `model` reads `path`.
   bool used_by(std::string_view path, std::string_view model) const;
   /// Every key read by `model`, in declaration order.
@@ -86,6 +89,7 @@ class Schema {
   struct Entry {
     KeySpec spec;
     std::vector<std::string> models;
+    bool read_by(std::string_view model) const;
   };
   std::vector<Entry> entries_;
   std::map<std::string, std::vector<Preset>, std::less<>> presets_;

@@ -78,6 +78,24 @@ TEST(Case, InMemoryCaseText) {
   EXPECT_DOUBLE_EQ(c.real("body.mass"), 3.0);
 }
 
+TEST(Case, AKeyOfTwoModelsMayHaveASpecForEach) {
+  // As mesh.membrane_cells_through_thickness in 2D (axisym) and 3D (sector3d): one path, each
+  // model's own default and range.
+  Schema schema = test_schema();
+  schema.add("axisym", {.path = "run.steps", .type = ValueType::integer, .default_value = 500LL,
+                        .range = Range::closed(100, 1000), .doc = "steps"});
+  EXPECT_EQ(load_case(schema, write("lumped-steps.yaml", "model: lumped\n")).integer("run.steps"), 10);
+  const auto axisym = write("axisym-steps.yaml", "model: axisym\n");
+  EXPECT_EQ(load_case(schema, axisym).integer("run.steps"), 500);
+  EXPECT_THROW(load_case(schema, axisym, {"run.steps=50"}), InputError);
+  EXPECT_EQ(schema.find("run.steps", "axisym")->range.min, 100.0);
+  // A model reads one spec of a key, and a common key has only one.
+  EXPECT_THROW(schema.add("lumped", {.path = "run.steps", .type = ValueType::integer, .default_value = 20LL}),
+               std::logic_error);
+  EXPECT_THROW(schema.add("flow", {.path = "name", .type = ValueType::text, .default_value = std::string("x")}),
+               std::logic_error);
+}
+
 TEST(YamlInput, NumbersAreParsedStrictly) {
   EXPECT_EQ(parse_real("1e-3"), 1e-3);
   EXPECT_EQ(parse_real("+2.5"), 2.5);

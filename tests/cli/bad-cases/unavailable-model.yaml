@@ -1,2 +1,2 @@
 name: unavailable-model
-model: sector3d
+model: full3d
