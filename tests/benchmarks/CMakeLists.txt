@@ -33,3 +33,11 @@ add_executable(benchmark_sudden_expansion benchmark_sudden_expansion.cpp)
 target_link_libraries(benchmark_sudden_expansion PRIVATE wmbp_verification_core fmt::fmt)
 add_test(NAME benchmark_sudden_expansion COMMAND benchmark_sudden_expansion)
 set_tests_properties(benchmark_sudden_expansion PROPERTIES LABELS benchmark)
+
+# One operating point of the flat design, axisymmetric and in the 120-degree sector (issue 7): wall
+# time, memory, shares of the step, GMRES iterations, Q and membrane amplitudes, and their ratios.
+add_executable(benchmark_sector_vs_axisym benchmark_sector_vs_axisym.cpp)
+target_link_libraries(benchmark_sector_vs_axisym PRIVATE wmbp_sector3d fmt::fmt)
+target_compile_definitions(benchmark_sector_vs_axisym PRIVATE WMBP_SOURCE_DIR="${WMBP_SOURCE_DIR}")
+add_test(NAME benchmark_sector_vs_axisym COMMAND benchmark_sector_vs_axisym)
+set_tests_properties(benchmark_sector_vs_axisym PROPERTIES LABELS benchmark)
