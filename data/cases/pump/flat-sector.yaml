@@ -4,8 +4,8 @@
 # the thesis's schemes, 42 steps per period, 3 periods from a one-period ramp. Flows and volumes in
 # summary.json are the whole pump's (the sector's x 3).
 # Expensive: on the default sector meshes (8038 + 3339 vertices, 99 000 unknowns, GMRES) a step takes
-# about 13 s on one core of this 2-core machine with 5 GMRES iterations (the first steps; 2.6 GB), so
-# the 126 steps take about half an hour, longer if GMRES needs more iterations later in the stroke.
+# 13 s on one core of this 2-core machine with 7 GMRES iterations, so the 126 steps take 27 min
+# (3.0 GB; benchmark_sector_vs_axisym, sector3d/README.md).
 # Try it first on coarse meshes, about 3 s a step:
 #   --set mesh.sector_refinement=0.5 --set mesh.membrane_cells_through_thickness=1.5
 name: flat-sector
