@@ -110,19 +110,11 @@ pump::PumpSample AxisymmetricPump::sample() const {
 
 pump::BloodDamageSample<2> AxisymmetricPump::blood_damage_sample() const {
   const auto& flow = solver_->flow();
-  const double viscosity = settings_.flow.fluid.viscosity;
-  const std::array<std::string_view, 4> walls{pump::tag_name(pump::EdgeTag::wall), pump::tag_name(pump::EdgeTag::upper_flange),
-                                              pump::tag_name(pump::EdgeTag::lower_flange), physics::embedded_interface};
   const std::string outlet(pump::tag_name(pump::EdgeTag::outlet));
   const bool outflow = flow.flow_rate(outlet) > 0.0;
-  return {.time_s = time(),
-          .outlet_hemolysis_index_percent =
-              settings_.hemolysis.enabled && outflow ? transport_->outlet_index(flow.solution(), hemolysis_, outlet)
-                                                     : 0.0,
-          .flow = pump::flow_stress_statistics(flow.space(), flow.solution(), viscosity, pump_head_),
-          .walls = pump::wall_shear_statistics(flow.space(), flow.solution(), viscosity, walls),
-          .membrane_von_mises = pump::cell_field_statistics<2, Coords>(
-              membrane_.dofs().mesh(), membrane_.cell_von_mises(solver_->structure_state().displacement))};
+  const double index =
+      settings_.hemolysis.enabled && outflow ? transport_->outlet_index(flow.solution(), hemolysis_, outlet) : 0.0;
+  return pump_blood_damage_sample(*solver_, membrane_, pump_head_, settings_.flow.fluid.viscosity, index);
 }
 
 std::vector<double> AxisymmetricPump::envelope_displacements() const {

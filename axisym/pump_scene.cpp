@@ -78,6 +78,29 @@ std::vector<std::shared_ptr<const structure::ContactWall<dim>>> flange_walls(con
   return flanges;
 }
 
+template <int dim, fem::CoordinateSystem Coords>
+pump::BloodDamageSample<dim> pump_blood_damage_sample(const fsi::MonolithicFsiSolver<dim, Coords>& solver,
+                                                      const structure::ElasticStructure<dim, Coords>& membrane,
+                                                      const pump::Region<dim>& pump_head, double viscosity,
+                                                      double outlet_hemolysis_index_percent) {
+  const auto& flow = solver.flow();
+  const std::array<std::string_view, 4> walls{pump::tag_name(pump::EdgeTag::wall), pump::tag_name(pump::EdgeTag::upper_flange),
+                                              pump::tag_name(pump::EdgeTag::lower_flange), physics::embedded_interface};
+  return {.time_s = solver.time(),
+          .outlet_hemolysis_index_percent = outlet_hemolysis_index_percent,
+          .flow = pump::flow_stress_statistics(flow.space(), flow.solution(), viscosity, pump_head),
+          .walls = pump::wall_shear_statistics(flow.space(), flow.solution(), viscosity, walls),
+          .membrane_von_mises = pump::cell_field_statistics<dim, Coords>(
+              membrane.dofs().mesh(), membrane.cell_von_mises(solver.structure_state().displacement))};
+}
+
+template pump::BloodDamageSample<2> pump_blood_damage_sample(const fsi::MonolithicFsiSolver<2, fem::Axisymmetric>&,
+                                                             const structure::ElasticStructure<2, fem::Axisymmetric>&,
+                                                             const pump::Region<2>&, double, double);
+template pump::BloodDamageSample<3> pump_blood_damage_sample(const fsi::MonolithicFsiSolver<3, fem::Cartesian<3>>&,
+                                                             const structure::ElasticStructure<3, fem::Cartesian<3>>&,
+                                                             const pump::Region<3>&, double, double);
+
 fsi::FsiSettings pump_fsi_settings(const PumpCase& settings, fsi::MonolithicSolver solver) {
   return {.time_step_s = settings.time_step_s(),
           .fluid_scheme = settings.numerics.fluid_scheme,

@@ -5,6 +5,7 @@
 /// solver settings of the case.
 #include "axisym/pump_case.hpp"
 #include "fsi/monolithic_fsi_solver.hpp"
+#include "pump/blood_damage.hpp"
 #include "pump/cross_section.hpp"
 
 #include <memory>
@@ -41,6 +42,16 @@ structure::ContactParameters pump_contact_parameters(const PumpCase& settings, c
 /// The flanges as contact walls (their facets in `background`, which must outlive them).
 template <int dim>
 std::vector<std::shared_ptr<const structure::ContactWall<dim>>> flange_walls(const mesh::SimplexMesh<dim>& background);
+
+/// The blood-damage indicators of the scene's current time level (pump/blood_damage.hpp):
+/// sigma_scalar and shear rate in the pump head, wall shear stress on the housing, the flanges and
+/// the body surfaces, the membrane's von Mises stress; with the outlet's hemolysis index if the
+/// scene transports it (else 0).
+template <int dim, fem::CoordinateSystem Coords>
+pump::BloodDamageSample<dim> pump_blood_damage_sample(const fsi::MonolithicFsiSolver<dim, Coords>& solver,
+                                                      const structure::ElasticStructure<dim, Coords>& membrane,
+                                                      const pump::Region<dim>& pump_head, double viscosity,
+                                                      double outlet_hemolysis_index_percent = 0.0);
 
 /// The FSI settings of the case's numerics, with the monolithic `solver`.
 fsi::FsiSettings pump_fsi_settings(const PumpCase& settings, fsi::MonolithicSolver solver = fsi::MonolithicSolver::direct);

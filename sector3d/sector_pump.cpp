@@ -123,16 +123,7 @@ pump::PumpSample SectorPump::sample() const {
 }
 
 pump::BloodDamageSample<3> SectorPump::blood_damage_sample() const {
-  const auto& flow = solver_->flow();
-  const double viscosity = settings_.flow.fluid.viscosity;
-  const std::array<std::string_view, 4> walls{pump::tag_name(pump::EdgeTag::wall), pump::tag_name(pump::EdgeTag::upper_flange),
-                                              pump::tag_name(pump::EdgeTag::lower_flange), physics::embedded_interface};
-  return {.time_s = time(),
-          .outlet_hemolysis_index_percent = 0.0,
-          .flow = pump::flow_stress_statistics(flow.space(), flow.solution(), viscosity, pump_head_),
-          .walls = pump::wall_shear_statistics(flow.space(), flow.solution(), viscosity, walls),
-          .membrane_von_mises = pump::cell_field_statistics<3, Coords>(
-              membrane_.dofs().mesh(), membrane_.cell_von_mises(solver_->structure_state().displacement))};
+  return axisym::pump_blood_damage_sample(*solver_, membrane_, pump_head_, settings_.flow.fluid.viscosity);
 }
 
 std::vector<double> SectorPump::envelope_displacements() const {

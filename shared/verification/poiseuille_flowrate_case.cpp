@@ -5,6 +5,7 @@
 #include "physics/inlet_profiles.hpp"
 #include "physics/stationary_flow_solver.hpp"
 #include "verification/convergence.hpp"
+#include "verification/pipe_meridian.hpp"
 
 #include <fmt/format.h>
 
@@ -46,20 +47,6 @@ struct HagenPoiseuille {
   }
 };
 
-/// The meridian (r, z) = [0, R] x [0, L] by gmsh, a transfinite (structured) grid of n x (L / R) n
-/// rectangles split into triangles.
-std::string meridian_geometry(int n, double length) {
-  return fmt::format(R"(
-Point(1) = {{0, 0, 0}}; Point(2) = {{{1}, 0, 0}}; Point(3) = {{{1}, {2}, 0}}; Point(4) = {{0, {2}, 0}};
-Line(1) = {{1, 2}}; Line(2) = {{2, 3}}; Line(3) = {{3, 4}}; Line(4) = {{4, 1}};
-Curve Loop(1) = {{1, 2, 3, 4}}; Plane Surface(1) = {{1}};
-Transfinite Curve{{1, 3}} = {0} + 1; Transfinite Curve{{2, 4}} = {3} + 1; Transfinite Surface{{1}};
-Physical Curve("inlet") = {{1}}; Physical Curve("wall") = {{2}}; Physical Curve("outlet") = {{3}};
-Physical Curve("axis") = {{4}}; Physical Surface("fluid") = {{1}};
-)",
-                     n, radius, length, int(std::lround(n * length / radius)));
-}
-
 /// The cylinder of radius R along z in [0, L] by gmsh's built-in kernel, cells of size h.
 std::string cylinder_geometry(double h, double length) {
   return fmt::format(R"(
@@ -81,7 +68,7 @@ struct Pipe;
 template <>
 struct Pipe<fem::Axisymmetric> {
   static constexpr double length = 16e-3;  // L [m]
-  static mesh::SimplexMesh<2> mesh(int n) { return mesh::mesh_from_geo<2>(meridian_geometry(n, length)); }
+  static mesh::SimplexMesh<2> mesh(int n) { return mesh::mesh_from_geo<2>(pipe_meridian_geometry(n, radius, length)); }
 };
 
 template <>

@@ -6,6 +6,7 @@
 #include "physics/flow_probes.hpp"
 #include "physics/stationary_flow_solver.hpp"
 #include "verification/convergence.hpp"
+#include "verification/pipe_meridian.hpp"
 
 #include <fmt/format.h>
 
@@ -62,20 +63,6 @@ const cut::FluidDomain<dim>& cut_by_sphere(cut::FluidDomain<dim>& domain) {
   return domain;
 }
 
-/// The meridian (r, z) = [0, R] x [0, L] by gmsh, a transfinite grid of m x (L / R) m rectangles
-/// split into triangles.
-std::string meridian_geometry(int m) {
-  return fmt::format(R"(
-Point(1) = {{0, 0, 0}}; Point(2) = {{{1}, 0, 0}}; Point(3) = {{{1}, {2}, 0}}; Point(4) = {{0, {2}, 0}};
-Line(1) = {{1, 2}}; Line(2) = {{2, 3}}; Line(3) = {{3, 4}}; Line(4) = {{4, 1}};
-Curve Loop(1) = {{1, 2, 3, 4}}; Plane Surface(1) = {{1}};
-Transfinite Curve{{1, 3}} = {0} + 1; Transfinite Curve{{2, 4}} = {3} + 1; Transfinite Surface{{1}};
-Physical Curve("inlet") = {{1}}; Physical Curve("wall") = {{2}}; Physical Curve("outlet") = {{3}};
-Physical Curve("axis") = {{4}}; Physical Surface("fluid") = {{1}};
-)",
-                     m, radius, length, int(std::lround(m * length / radius)));
-}
-
 /// The pipe in 3D: the 120-degree sector that the pump's sector solver uses, with its cut planes,
 /// or the whole pipe, whose solution shows the error of the 3D discretisation without cut planes.
 enum class Revolution { sector, whole };
@@ -125,7 +112,7 @@ class AxisymmetricReference {
  public:
   explicit AxisymmetricReference(int m)
       : cells_across_(m),
-        mesh_(mesh::mesh_from_geo<2>(meridian_geometry(m))),
+        mesh_(mesh::mesh_from_geo<2>(pipe_meridian_geometry(m, radius, length))),
         domain_(mesh_),
         solver_(cut_by_sphere(domain_), sphere_in_pipe<2>({})),
         cells_(mesh_) {

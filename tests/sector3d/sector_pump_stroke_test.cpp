@@ -4,20 +4,15 @@
 // piece open to the ports at every step (no closed pocket, whose pressure nothing would fix), and
 // the whole period's volume balance within 1e-3 of the swept volume. Coarse meshes; several
 // minutes: label verification.
-#include "sector3d/sector_pump.hpp"
-
-#include "core/units.hpp"
+#include "coarse_sector_pump.hpp"
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
-#include <numbers>
 #include <numeric>
 
 namespace wmbp::sector3d {
 namespace {
-
-const std::filesystem::path designs = std::filesystem::path(WMBP_SOURCE_DIR) / "data/designs";
 
 /// The fluid dofs not connected through the active cells to a dof on the inlet or the outlet.
 mesh::Index dofs_in_closed_pockets(const SectorPump& pump) {
@@ -42,14 +37,9 @@ mesh::Index dofs_in_closed_pockets(const SectorPump& pump) {
 }
 
 TEST(SectorPumpStroke, OnePeriodAtTwoMillimetres) {
-  const pump::CrossSection section = pump::cross_section(pump::load_design(designs / "flat.yaml"));
-  const auto background = revolved_background_mesh(section, sector_angle, {.refinement = 0.8});
-  const auto membrane = revolved_membrane_mesh(section, sector_angle, {.cells_through_thickness = 2.0});
-  axisym::PumpCase settings;
-  settings.operating_point = {.head_Pa = 50.0 * units::mmHg, .frequency_Hz = 120.0, .stroke_m = 2e-3,
-                              .outlet_pressure_Pa = 120.0 * units::mmHg};
-  settings.membrane = structure::ElasticMaterial::membrane();
-  SectorPump pump(section, background, membrane, settings);
+  testing::CoarseSectorPump scene(2e-3);
+  SectorPump& pump = scene.pump;
+  const axisym::PumpCase& settings = scene.settings;
   std::vector<pump::PumpSample> samples{pump.sample()};
   double most_contact_force = 0.0;
   for (int n = 1; n <= settings.numerics.steps_per_period; ++n) {
@@ -66,8 +56,7 @@ TEST(SectorPumpStroke, OnePeriodAtTwoMillimetres) {
     EXPECT_EQ(closed, 0) << "step " << n;
   }
   const pump::PeriodBalance balance = pump::last_period_balance(samples, settings.operating_point.period_s());
-  const double tip = section.membrane_points.leading_edge[0], rim = section.membrane_points.trailing_edge[0];
-  const double swept = 2.0 * settings.operating_point.stroke_m * std::numbers::pi * (rim * rim - tip * tip);
+  const double swept = scene.swept_volume();
   fmt::print("one period at 2 mm: Q = {:.3f} l/min, volume imbalance {:.2e} of the swept volume, largest contact "
              "force {:.3f} N\n",
              balance.mean_outlet_flow_m3_s / units::l_per_min, std::abs(balance.imbalance_m3()) / swept,

@@ -5,21 +5,16 @@
 //   - the membrane stays symmetric: its nodes on the cut planes move in the planes (Eq. 3.9);
 //   - mass balance: V_out - V_in equals the membrane's volume change (the whole pump's, from its
 //     surface with the mirror images), within 1e-3 of the swept volume as in 2D.
-#include "sector3d/sector_pump.hpp"
-
-#include "core/units.hpp"
+#include "coarse_sector_pump.hpp"
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <chrono>
 #include <cmath>
-#include <numbers>
 
 namespace wmbp::sector3d {
 namespace {
-
-const std::filesystem::path designs = std::filesystem::path(WMBP_SOURCE_DIR) / "data/designs";
 
 /// The largest |d . n| of the membrane's nodes on its cut planes, relative to the largest |d|.
 double largest_normal_displacement(const SectorPump& pump) {
@@ -40,17 +35,11 @@ double largest_normal_displacement(const SectorPump& pump) {
 }
 
 TEST(SectorPump, FirstStepsFollowTheHolderKeepTheSymmetryAndBalanceTheVolume) {
-  const pump::CrossSection section = pump::cross_section(pump::load_design(designs / "flat.yaml"));
-  const auto background = revolved_background_mesh(section, sector_angle, {.refinement = 0.8});
-  const auto membrane = revolved_membrane_mesh(section, sector_angle, {.cells_through_thickness = 2.0});
-  axisym::PumpCase settings;
-  settings.operating_point = {.head_Pa = 50.0 * units::mmHg, .frequency_Hz = 120.0, .stroke_m = 0.5e-3,
-                              .outlet_pressure_Pa = 120.0 * units::mmHg};
-  settings.membrane = structure::ElasticMaterial::membrane();
-  SectorPump pump(section, background, membrane, settings);
+  testing::CoarseSectorPump scene(0.5e-3);
+  SectorPump& pump = scene.pump;
   std::vector<pump::PumpSample> samples{pump.sample()};
-  fmt::print("background {} tetrahedra, membrane {} tetrahedra (P2: {} dofs)\n", background.n_cells(),
-             membrane.n_cells(), pump.membrane().n_dofs());
+  fmt::print("background {} tetrahedra, membrane {} tetrahedra (P2: {} dofs)\n", scene.background.n_cells(),
+             scene.membrane.n_cells(), pump.membrane().n_dofs());
   for (int n = 0; n < 3; ++n) {
     const auto start = std::chrono::steady_clock::now();
     const fsi::FsiStepDiagnostics& d = pump.step();
@@ -70,9 +59,7 @@ TEST(SectorPump, FirstStepsFollowTheHolderKeepTheSymmetryAndBalanceTheVolume) {
     EXPECT_GT(d.gmres_iterations, 0);
   }
   const pump::PeriodBalance balance = pump::last_period_balance(samples, samples.back().time_s);
-  const double tip = section.membrane_points.leading_edge[0], rim = section.membrane_points.trailing_edge[0];
-  const double swept = 2.0 * settings.operating_point.stroke_m * std::numbers::pi * (rim * rim - tip * tip);
-  const double imbalance = std::abs(balance.imbalance_m3()) / swept;
+  const double imbalance = std::abs(balance.imbalance_m3()) / scene.swept_volume();
   fmt::print("volume balance over {} steps: V_in {:.4e}, V_out {:.4e}, dV_s {:.4e} ml; imbalance {:.2e} of the swept "
              "volume\n",
              samples.size() - 1, balance.inlet_volume_m3 / units::ml, balance.outlet_volume_m3 / units::ml,
