@@ -11,6 +11,17 @@ namespace {
 // A rectangle [0, 2] x [0, 1]: 4 x 2 cells, P2 (nodes every 0.25 along x and 0.25 along y).
 mesh::SimplexMesh<2> rectangle() { return mesh::structured_simplex_mesh<2>({0.0, 0.0}, {2.0, 1.0}, {4, 2}); }
 
+/// d = (0.1 x, 0.05 + 0.2 y) at the dofs: linear, so exact in P2.
+Eigen::VectorXd stretch(const fem::DofMap<2>& dofs) {
+  const auto points = dofs.dof_coordinates();
+  Eigen::VectorXd displacement(2 * dofs.n_dofs());
+  for (mesh::Index d = 0; d < dofs.n_dofs(); ++d) {
+    displacement[d] = 0.1 * points[d][0];
+    displacement[dofs.n_dofs() + d] = 0.05 + 0.2 * points[d][1];
+  }
+  return displacement;
+}
+
 TEST(StructureSurface, IsTheSignedDistanceToTheBoundaryAtRest) {
   const auto mesh = rectangle();
   const fem::DofMap<2> dofs(mesh, 2);
@@ -26,14 +37,8 @@ TEST(StructureSurface, FollowsADisplacementAndMapsBackToTheMaterialPoint) {
   const auto mesh = rectangle();
   const fem::DofMap<2> dofs(mesh, 2);
   StructureSurface<2> surface(dofs);
-  // d = (0.1 x, 0.05 + 0.2 y): the rectangle becomes [0, 2.2] x [0.05, 1.25], linear, so exact in P2.
-  const auto points = dofs.dof_coordinates();
-  Eigen::VectorXd displacement(2 * dofs.n_dofs());
-  for (mesh::Index d = 0; d < dofs.n_dofs(); ++d) {
-    displacement[d] = 0.1 * points[d][0];
-    displacement[dofs.n_dofs() + d] = 0.05 + 0.2 * points[d][1];
-  }
-  surface.deform(displacement);
+  // the stretch makes the rectangle [0, 2.2] x [0.05, 1.25]
+  surface.deform(stretch(dofs));
   EXPECT_NEAR(surface.level_set()->value({1.1, 1.25 + 0.2}), 0.2, 1e-14);
   EXPECT_NEAR(surface.level_set()->value({2.2 - 0.3, 0.6}), -0.3, 1e-14);
   // A fluid point 0.01 above the deformed top at x = 1.1 belongs to the material point (1.0, 1.0).
@@ -59,14 +64,8 @@ TEST(StructureSurface, ContinuesAcrossAMirrorPlaneAsTheSymmetricStructure) {
   EXPECT_NEAR(surface.level_set()->value({0.1, 0.5}), -0.5, 1e-14);   // without the mirror: -0.1
   EXPECT_NEAR(surface.level_set()->value({-1.0, 1.3}), 0.3, 1e-14);   // above the image
   EXPECT_NEAR(surface.level_set()->value({-2.4, 0.5}), 0.4, 1e-14);   // beyond the image's far side
-  // d = (0.1 x, 0.05 + 0.2 y) keeps the plane (d_x = 0 at x = 0): the union is [-2.2, 2.2] x [0.05, 1.25].
-  const auto points = dofs.dof_coordinates();
-  Eigen::VectorXd displacement(2 * dofs.n_dofs());
-  for (mesh::Index d = 0; d < dofs.n_dofs(); ++d) {
-    displacement[d] = 0.1 * points[d][0];
-    displacement[dofs.n_dofs() + d] = 0.05 + 0.2 * points[d][1];
-  }
-  surface.deform(displacement);
+  // the stretch keeps the plane (d_x = 0 at x = 0): the union is [-2.2, 2.2] x [0.05, 1.25]
+  surface.deform(stretch(dofs));
   EXPECT_NEAR(surface.level_set()->value({0.0, 0.6}), -0.55, 1e-14);
   EXPECT_NEAR(surface.level_set()->value({-2.3, 0.6}), 0.1, 1e-14);
   // A fluid point above the image at x = -1.1 belongs to the material point (1.0, 1.0) of the original.
